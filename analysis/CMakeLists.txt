@@ -1,0 +1,14 @@
+# Analysis layer: pure functions on in-memory data (Frames, time series, strip profiles).
+# Depends on engine/ only through the plain-data header engine/frame.h.
+add_library(grainflow_analysis STATIC
+  clusters.cpp
+  density_field.cpp
+  flux_law.cpp
+  haff.cpp
+  kinetic_theory.cpp
+  modes.cpp
+  profiles.cpp
+  statistics.cpp
+)
+target_link_libraries(grainflow_analysis PUBLIC grainflow_options Eigen3::Eigen)
+target_include_directories(grainflow_analysis PUBLIC ${PROJECT_SOURCE_DIR})

@@ -1,0 +1,154 @@
+#include "analysis/flux_law.h"
+
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <string>
+
+#include "analysis/argument_checks.h"
+
+namespace grainflow::analysis {
+namespace {
+
+constexpr std::size_t minimum_bulk_strips = 3;
+
+void check_same_strips(const Profile& a, const Profile& b, const char* name) {
+  detail::require_same_size(a.position.size(), b.position.size(), "heat_flux", name);
+  detail::require_same_size(a.position.size(), b.value.size(), "heat_flux", name);
+  detail::require_same_size(a.position.size(), b.standard_error.size(), "heat_flux", name);
+}
+
+std::vector<std::size_t> bulk_indices(const FluxLawData& data, bool need_density) {
+  const std::size_t n = data.heat_flux.position.size();
+  detail::require_same_size(n, data.heat_flux.value.size(), "heat_flux.position", "heat_flux.value");
+  detail::require_same_size(n, data.heat_flux.standard_error.size(), "heat_flux.position",
+                            "heat_flux.standard_error");
+  check_same_strips(data.heat_flux, data.temperature_gradient, "temperature_gradient");
+  if (need_density) check_same_strips(data.heat_flux, data.density_gradient, "density_gradient");
+  if (!data.bulk.empty()) detail::require_same_size(n, data.bulk.size(), "heat_flux", "bulk");
+  std::vector<std::size_t> idx;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (data.bulk.empty() || data.bulk[i]) idx.push_back(i);
+  }
+  detail::require_min_size(idx.size(), minimum_bulk_strips, "bulk strips");
+  return idx;
+}
+
+/// Weights 1/σ_q² if every used heat-flux error is positive, else empty (unweighted).
+Eigen::VectorXd flux_weights(const FluxLawData& data, const std::vector<std::size_t>& idx) {
+  Eigen::VectorXd w(static_cast<Eigen::Index>(idx.size()));
+  for (std::size_t k = 0; k < idx.size(); ++k) {
+    const double s = data.heat_flux.standard_error[idx[k]];
+    if (!(s > 0.0)) return Eigen::VectorXd();
+    w[static_cast<Eigen::Index>(k)] = 1.0 / (s * s);
+  }
+  return w;
+}
+
+LinearFit fit_columns(const FluxLawData& data, const std::vector<std::size_t>& idx, bool with_density) {
+  const auto rows = static_cast<Eigen::Index>(idx.size());
+  Eigen::MatrixXd x(rows, with_density ? 2 : 1);
+  Eigen::VectorXd y(rows);
+  for (Eigen::Index k = 0; k < rows; ++k) {
+    const std::size_t i = idx[static_cast<std::size_t>(k)];
+    x(k, 0) = -data.temperature_gradient.value[i];
+    if (with_density) x(k, 1) = -data.density_gradient.value[i];
+    y[k] = data.heat_flux.value[i];
+  }
+  return least_squares(x, y, flux_weights(data, idx));
+}
+
+/// Linear interpolation of a profile at fractional position f ∈ [0, 1] between strips i and i + 1,
+/// with the error of independent strips and the local slope.
+struct Interpolated {
+  double value, error, slope;
+};
+Interpolated interpolate(const Profile& p, std::size_t i, double f) {
+  const double dx = p.position[i + 1] - p.position[i];
+  return Interpolated{(1.0 - f) * p.value[i] + f * p.value[i + 1],
+                      std::hypot((1.0 - f) * p.standard_error[i], f * p.standard_error[i + 1]),
+                      (p.value[i + 1] - p.value[i]) / dx};
+}
+
+/// coefficient = −q/g at the best-located bulk zero of `vanishing`, with g = `other` gradient.
+std::optional<PointCoefficient> coefficient_at_zero(const FluxLawData& data, const Profile& vanishing,
+                                                    const Profile& other) {
+  const std::vector<ZeroCrossing> zeros = zero_crossings(vanishing);
+  const ZeroCrossing* best = nullptr;
+  for (const ZeroCrossing& z : zeros) {
+    const std::size_t i = z.left_index;
+    if (i + 1 >= vanishing.position.size()) continue;
+    if (!data.bulk.empty() && !(data.bulk[i] && data.bulk[i + 1])) continue;
+    if (!best || z.standard_error < best->standard_error) best = &z;
+  }
+  if (!best) return std::nullopt;
+  const std::size_t i = best->left_index;
+  const double f = (best->position - vanishing.position[i]) / (vanishing.position[i + 1] - vanishing.position[i]);
+  const Interpolated q = interpolate(data.heat_flux, i, f);
+  const Interpolated g = interpolate(other, i, f);
+  if (g.value == 0.0) return std::nullopt;
+  PointCoefficient out;
+  out.position = best->position;
+  out.position_error = best->standard_error;
+  out.value = -q.value / g.value;
+  // d(−q/g)/dx = −(q' g − q g')/g², for the contribution of the position error.
+  const double dvalue_dx = -(q.slope * g.value - q.value * g.slope) / (g.value * g.value);
+  out.standard_error = std::sqrt(std::pow(q.error / g.value, 2) +
+                                 std::pow(q.value * g.error / (g.value * g.value), 2) +
+                                 std::pow(dvalue_dx * best->standard_error, 2));
+  return out;
+}
+
+void check_profiles_for_points(const FluxLawData& data) {
+  bulk_indices(data, true);
+}
+
+}  // namespace
+
+FourierFit fit_fourier_law(const FluxLawData& data) {
+  const std::vector<std::size_t> idx = bulk_indices(data, false);
+  FourierFit out;
+  out.fit = fit_columns(data, idx, false);
+  out.conductivity = out.fit.coefficients[0];
+  out.conductivity_error = std::sqrt(out.fit.covariance(0, 0));
+  out.akaike = akaike_information_criterion(out.fit);
+  out.bayesian = bayesian_information_criterion(out.fit);
+  return out;
+}
+
+TwoCoefficientFit fit_two_coefficient_law(const FluxLawData& data, double collinearity_threshold) {
+  detail::require_positive(collinearity_threshold, "collinearity_threshold");
+  const std::vector<std::size_t> idx = bulk_indices(data, true);
+  TwoCoefficientFit out;
+  out.fit = fit_columns(data, idx, true);
+  out.conductivity = out.fit.coefficients[0];
+  out.diffusive_heat = out.fit.coefficients[1];
+  out.conductivity_error = std::sqrt(out.fit.covariance(0, 0));
+  out.diffusive_heat_error = std::sqrt(out.fit.covariance(1, 1));
+  out.correlation = out.fit.correlation(0, 1);
+  out.condition_number = out.fit.condition_number;
+  out.ill_conditioned = !(out.condition_number <= collinearity_threshold);
+  out.akaike = akaike_information_criterion(out.fit);
+  out.bayesian = bayesian_information_criterion(out.fit);
+  return out;
+}
+
+FluxLawComparison compare_flux_laws(const FluxLawData& data, double collinearity_threshold) {
+  FluxLawComparison out;
+  out.fourier = fit_fourier_law(data);
+  out.two_coefficient = fit_two_coefficient_law(data, collinearity_threshold);
+  out.akaike_difference = out.two_coefficient.akaike - out.fourier.akaike;
+  return out;
+}
+
+std::optional<PointCoefficient> diffusive_heat_at_zero_temperature_gradient(const FluxLawData& data) {
+  check_profiles_for_points(data);
+  return coefficient_at_zero(data, data.temperature_gradient, data.density_gradient);
+}
+
+std::optional<PointCoefficient> conductivity_at_zero_density_gradient(const FluxLawData& data) {
+  check_profiles_for_points(data);
+  return coefficient_at_zero(data, data.density_gradient, data.temperature_gradient);
+}
+
+}  // namespace grainflow::analysis

@@ -1,0 +1,86 @@
+#pragma once
+// Heat-flux-law fits on conduction strip profiles (physics.md §5.4): Fourier's law q = −k∇T, the
+// two-coefficient law q = −k∇T − μ∇n with collinearity diagnostics and model comparison, and point
+// extraction of μ at ∇T = 0 and of k at ∇n = 0 (force-driven case).
+#include <optional>
+#include <vector>
+
+#include "analysis/profiles.h"
+#include "analysis/statistics.h"
+
+namespace grainflow::analysis {
+
+/// Condition number of the column-equilibrated design [−∇T, −∇n] above which k and μ are reported
+/// as not separately identifiable. For two unit columns with cosine r the condition number is
+/// κ = √((1 + |r|)/(1 − |r|)); κ = 10 ↔ |r| = 0.980, a variance inflation 1/(1 − r²) ≈ 25, i.e. the
+/// standard errors of k and μ are 5× those of orthogonal regressors and |corr(k, μ)| ≈ 0.98.
+/// (Belsley's κ > 30 is stricter: |r| > 0.998.) In the no-force case p is uniform, so
+/// ∇n = −(p/(T∂_n p))∇T and the columns differ only through the slow x-variation of p/(T∂_n p): with
+/// T_h/T_c = 1.2 (the elastic control of physics.md §5) κ ≈ 20.
+inline constexpr double default_collinearity_threshold = 10.0;
+
+/// Inputs of the flux-law fits: all profiles on the same strips; `bulk` (e.g. knudsen_bulk_mask)
+/// selects the strips to use (empty = all). If every heat-flux standard error is > 0 the fits are
+/// weighted by 1/σ_q² (absolute errors); otherwise unweighted with errors from the scatter. Errors of
+/// the gradients are ignored (errors-in-variables neglected; they bias k and μ low by
+/// ≈ Var(σ_∇)/Var(∇) — keep gradients well resolved).
+struct FluxLawData {
+  Profile heat_flux;             ///< q_x(x), units √(T/m)·T/σ^(d−1)
+  Profile temperature_gradient;  ///< dT/dx (e.g. central_gradient of T)
+  Profile density_gradient;      ///< dn/dx (only used by the two-coefficient law)
+  std::vector<bool> bulk;        ///< strips to use (empty = all)
+};
+
+/// q = −k ∇T.
+struct FourierFit {
+  double conductivity = 0.0;        ///< k
+  double conductivity_error = 0.0;  ///< standard error of k
+  double akaike = 0.0;              ///< AIC (statistics.h)
+  double bayesian = 0.0;            ///< BIC
+  LinearFit fit;                    ///< design column −∇T
+};
+FourierFit fit_fourier_law(const FluxLawData& data);
+
+/// q = −k ∇T − μ ∇n with constant k and μ.
+struct TwoCoefficientFit {
+  double conductivity = 0.0;          ///< k
+  double conductivity_error = 0.0;
+  double diffusive_heat = 0.0;        ///< μ
+  double diffusive_heat_error = 0.0;
+  double correlation = 0.0;           ///< corr(k, μ); → ±1 when ∇n ∝ ∇T
+  double condition_number = 0.0;      ///< of the column-equilibrated design [−∇T, −∇n]
+  bool ill_conditioned = false;       ///< condition_number > threshold: k and μ not separable
+  double akaike = 0.0;
+  double bayesian = 0.0;
+  LinearFit fit;                      ///< design columns −∇T, −∇n
+};
+TwoCoefficientFit fit_two_coefficient_law(const FluxLawData& data,
+                                          double collinearity_threshold = default_collinearity_threshold);
+
+/// Both fits and their AIC difference Δ = AIC(two) − AIC(Fourier): Δ < −2 supports the extra μ term,
+/// Δ > 0 says it is not needed (Burnham & Anderson rule of thumb).
+struct FluxLawComparison {
+  FourierFit fourier;
+  TwoCoefficientFit two_coefficient;
+  double akaike_difference = 0.0;
+};
+FluxLawComparison compare_flux_laws(const FluxLawData& data,
+                                    double collinearity_threshold = default_collinearity_threshold);
+
+/// A coefficient read off at a point where one gradient vanishes.
+struct PointCoefficient {
+  double position = 0.0;        ///< x* where the gradient crosses zero
+  double position_error = 0.0;  ///< from zero_crossings
+  double value = 0.0;           ///< coefficient
+  double standard_error = 0.0;  ///< from the errors of q, the other gradient and x* (independent)
+};
+
+/// μ = −q/(dn/dx) at the zero of dT/dx (physics.md §5.4, force-driven case). q and dn/dx are
+/// interpolated linearly to x*. If several zeros lie in the bulk, the best-located one (smallest
+/// position error) is used. Empty if dT/dx has no zero in the bulk.
+std::optional<PointCoefficient> diffusive_heat_at_zero_temperature_gradient(const FluxLawData& data);
+
+/// k = −q/(dT/dx) at the zero of dn/dx, interpolated the same way.
+std::optional<PointCoefficient> conductivity_at_zero_density_gradient(const FluxLawData& data);
+
+}  // namespace grainflow::analysis

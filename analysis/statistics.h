@@ -1,0 +1,94 @@
+#pragma once
+// Statistics for correlated simulation time series and small linear fits: block averages,
+// transient-end detection (MSER-5), weighted linear least squares with Eigen, information criteria.
+#include <cstddef>
+#include <vector>
+
+#include <Eigen/Dense>
+
+namespace grainflow::analysis {
+
+/// Default number of blocks for block averaging. With ≥ 10 blocks the standard error estimate has
+/// a relative uncertainty ≈ 1/√(2(n_b − 1)) ≈ 24%, and blocks are long enough to decorrelate as long
+/// as the correlation time is ≪ (series length)/10; check with blocking_curve when in doubt.
+inline constexpr std::size_t default_block_count = 10;
+
+/// Mean and standard error of a correlated series from non-overlapping blocks.
+struct BlockAverage {
+  double mean = 0.0;            ///< mean of the samples used (leading remainder dropped)
+  double standard_error = 0.0;  ///< s_blocks/√n_b with s_blocks the sample std of the block means
+  std::size_t block_count = 0;  ///< n_b
+  std::size_t block_size = 0;   ///< samples per block
+};
+
+/// Block average with `block_count` equal blocks; the first (size mod block_count) samples are
+/// dropped so every block has the same length (they are the oldest, most transient ones).
+/// Requires block_count ≥ 2 and series.size() ≥ block_count.
+BlockAverage block_average(const std::vector<double>& series, std::size_t block_count = default_block_count);
+
+/// One level of the Flyvbjerg–Petersen blocking transformation.
+struct BlockingLevel {
+  std::size_t block_size;       ///< samples per block (2^level)
+  std::size_t block_count;      ///< number of blocks at this level
+  double standard_error;        ///< naive standard error of the block means
+  double standard_error_error;  ///< its uncertainty, standard_error/√(2(n_b − 1))
+};
+
+/// Flyvbjerg–Petersen blocking curve: standard error of the mean against block size 1, 2, 4, …
+/// (down to ≥ 4 blocks). The error rises with block size and reaches a plateau once blocks are
+/// longer than the correlation time; the plateau value is the honest standard error.
+std::vector<BlockingLevel> blocking_curve(const std::vector<double>& series);
+
+/// MSER batch size: MSER-5 averages the series in batches of 5 before applying the rule, which
+/// suppresses the sensitivity of plain MSER to single noisy samples (White 1997; Franklin & White 2008).
+inline constexpr std::size_t mser_batch_size = 5;
+
+/// Result of the Marginal Standard Error Rule.
+struct TransientEnd {
+  std::size_t truncation_index = 0;  ///< first sample of the steady part (a multiple of the batch size)
+  double marginal_standard_error = 0.0;  ///< min_d Σ_{j>d}(Y_j − Ȳ_d)²/(n_b − d)² over batch means Y
+  bool reliable = true;  ///< false if the minimum sits at the edge of the search range (last half),
+                         ///< i.e. the series is probably not long enough to contain a steady part
+};
+
+/// MSER-5 (Marginal Standard Error Rule) transient-end detection: batch the series into means of
+/// `batch_size` samples Y_1..Y_nb, choose the truncation d minimising
+/// MSER(d) = Σ_{j=d+1}^{nb} (Y_j − Ȳ_d)² / (nb − d)², searching only d ≤ nb/2 (the standard rule:
+/// a minimum in the second half means the run is too short). Requires ≥ 2 batches.
+TransientEnd mser_transient_end(const std::vector<double>& series, std::size_t batch_size = mser_batch_size);
+
+/// Result of a (weighted) linear least-squares fit y ≈ X b.
+struct LinearFit {
+  Eigen::VectorXd coefficients;  ///< b
+  Eigen::MatrixXd covariance;    ///< Cov(b); +inf entries if the design is rank deficient
+  Eigen::MatrixXd correlation;   ///< Cov_ij/√(Cov_ii Cov_jj)
+  Eigen::VectorXd residuals;     ///< y − X b (unweighted)
+  double residual_sum_of_squares = 0.0;  ///< Σ w_i r_i² (χ² when weights = 1/σ²)
+  double condition_number = 0.0;  ///< of √W X after scaling each column to unit norm
+  std::size_t sample_count = 0;   ///< n
+  std::size_t parameter_count = 0;  ///< p
+  bool absolute_weights = false;  ///< true if weights are 1/σ² of known errors (covariance not rescaled)
+};
+
+/// Weighted linear least squares by SVD of √W X. If `weights` is empty all weights are 1 and the
+/// covariance is s²(XᵀX)⁻¹ with s² = RSS/(n − p) (errors estimated from the scatter). If weights
+/// w_i = 1/σ_i² are given the covariance is (XᵀWX)⁻¹ (known errors, like scipy's absolute_sigma);
+/// pass rescale_covariance = true to multiply it by χ²/(n − p) anyway. The condition number is that
+/// of the column-equilibrated weighted design, so it measures collinearity of the regressors
+/// independent of their units (Belsley: > 30 means strongly collinear).
+/// Requires n ≥ p ≥ 1, positive finite weights.
+LinearFit least_squares(const Eigen::MatrixXd& design, const Eigen::VectorXd& observations,
+                        const Eigen::VectorXd& weights = Eigen::VectorXd(), bool rescale_covariance = false);
+
+/// Akaike information criterion of a least-squares fit: χ² + 2p for absolute weights, otherwise
+/// n ln(RSS/n) + 2p (Gaussian errors of unknown common variance, constants dropped). Only differences
+/// between models fitted to the same data are meaningful; lower is better.
+double akaike_information_criterion(const LinearFit& fit);
+
+/// Small-sample AIC, AICc = AIC + 2p(p + 1)/(n − p − 1); requires n > p + 1.
+double corrected_akaike_information_criterion(const LinearFit& fit);
+
+/// Bayesian information criterion: χ² + p ln n (absolute weights) or n ln(RSS/n) + p ln n.
+double bayesian_information_criterion(const LinearFit& fit);
+
+}  // namespace grainflow::analysis

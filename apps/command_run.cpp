@@ -1,0 +1,75 @@
+// grainflow run CONFIG.ini [--set section.key=value ...] [-o run.h5] [--quiet]
+#include <boost/program_options.hpp>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+
+#include "apps/commands.h"
+#include "engine/config.h"
+#include "engine/h5_file.h"
+#include "engine/run_driver.h"
+
+namespace po = boost::program_options;
+
+namespace grainflow::cli {
+
+int command_run(const std::vector<std::string>& args) {
+  po::options_description opts("grainflow run CONFIG.ini [options]");
+  opts.add_options()("help,h", "show this help and the configuration keys")(
+      "set", po::value<std::vector<std::string>>()->composing(), "override a key: --set section.key=value")(
+      "output,o", po::value<std::string>(), "run file to write (overrides output.file)")(
+      "quiet,q", "no progress display");
+  po::options_description hidden;
+  hidden.add_options()("config", po::value<std::string>(), "configuration file");
+  po::options_description all;
+  all.add(opts).add(hidden);
+  po::positional_options_description positional;
+  positional.add("config", 1);
+  po::variables_map vm;
+  try {
+    po::store(po::command_line_parser(args).options(all).positional(positional).run(), vm);
+    po::notify(vm);
+  } catch (const po::error& e) {
+    report_error(std::string("run: ") + e.what() + " (see grainflow run --help)");
+    return exit_bad_input;
+  }
+  if (vm.count("help")) {
+    std::cout << opts << "\nconfiguration keys (INI sections [system], [run], ... or --set section.key=value):\n";
+    for (const auto& [key, help] : config_keys()) std::printf("  %-30s %s\n", key.c_str(), help.c_str());
+    return exit_ok;
+  }
+  const std::string config_path = vm.count("config") ? vm["config"].as<std::string>() : "";
+  const auto overrides = vm.count("set") ? vm["set"].as<std::vector<std::string>>() : std::vector<std::string>{};
+  RunConfig config;
+  try {
+    config = load_config(config_path, overrides);
+  } catch (const ConfigError& e) {
+    report_error(e.what());
+    return exit_bad_input;
+  }
+  RunOptions options;
+  options.output = vm.count("output") ? vm["output"].as<std::string>() : "";
+  options.progress = !vm.count("quiet");
+  const std::string output = options.output.empty() ? config.file : options.output;
+  const bool existed = std::filesystem::exists(output);
+  try {
+    const RunSummary s = execute_run(config, options);
+    std::printf("%s: τ = %.2f collisions per particle, t = %.6g, T = %.6g, %.3g collisions/s (%.1f s; preparation %.1f s)\n",
+                s.output.c_str(), s.collisions_per_particle, s.time, s.final_temperature, s.collisions_per_second,
+                s.wall_seconds, s.preparation_seconds);
+    if (s.collapsed) {
+      report_error(s.message);
+      return exit_stopped_early;
+    }
+    return exit_ok;
+  } catch (const ConfigError& e) {
+    report_error(e.what());
+    return exit_bad_input;
+  } catch (const h5::Error& e) {
+    if (!existed) std::filesystem::remove(output);
+    report_error("output.file = '" + output + "': " + e.what());
+    return exit_bad_input;
+  }
+}
+
+}  // namespace grainflow::cli

@@ -1,0 +1,20 @@
+#pragma once
+// Subcommands of the grainflow binary. Each takes the arguments after its name and returns the
+// process exit code: 0 success, 1 unexpected failure, 2 bad input (config, arguments, files),
+// 3 the run stopped early (inelastic collapse).
+#include <string>
+#include <vector>
+
+namespace grainflow::cli {
+
+inline constexpr int exit_ok = 0;
+inline constexpr int exit_failure = 1;
+inline constexpr int exit_bad_input = 2;
+inline constexpr int exit_stopped_early = 3;
+
+int command_run(const std::vector<std::string>& args);
+
+/// Prints "grainflow: <message>" on stderr.
+void report_error(const std::string& message);
+
+}  // namespace grainflow::cli

@@ -1,0 +1,58 @@
+// grainflow: event-driven MD of rapid granular flows and the extraction of their closures.
+#include <cstdio>
+#include <exception>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "apps/commands.h"
+
+namespace {
+
+struct Subcommand {
+  int (*run)(const std::vector<std::string>&);
+  const char* summary;
+};
+
+const std::map<std::string, Subcommand>& subcommands() {
+  static const std::map<std::string, Subcommand> table = {
+      {"run", {grainflow::cli::command_run, "run a simulation from CONFIG.ini (--set key=value, -o run.h5)"}},
+  };
+  return table;
+}
+
+void print_usage() {
+  std::printf("grainflow %s — event-driven MD of inelastic hard spheres and disks\n\n", GRAINFLOW_VERSION);
+  std::printf("usage: grainflow <command> [options]   (grainflow <command> --help for its options)\n\ncommands:\n");
+  for (const auto& [name, sub] : subcommands()) std::printf("  %-10s %s\n", name.c_str(), sub.summary);
+  std::printf("\n  --help     this text\n  --version  print the version\n");
+}
+
+}  // namespace
+
+namespace grainflow::cli {
+void report_error(const std::string& message) { std::fprintf(stderr, "grainflow: %s\n", message.c_str()); }
+}  // namespace grainflow::cli
+
+int main(int argc, char** argv) {
+  std::vector<std::string> args(argv + 1, argv + argc);
+  if (args.empty() || args[0] == "--help" || args[0] == "-h") {
+    print_usage();
+    return args.empty() ? grainflow::cli::exit_bad_input : grainflow::cli::exit_ok;
+  }
+  if (args[0] == "--version") {
+    std::printf("grainflow %s\n", GRAINFLOW_VERSION);
+    return grainflow::cli::exit_ok;
+  }
+  const auto it = subcommands().find(args[0]);
+  if (it == subcommands().end()) {
+    grainflow::cli::report_error("unknown command '" + args[0] + "' (see grainflow --help)");
+    return grainflow::cli::exit_bad_input;
+  }
+  try {
+    return it->second.run(std::vector<std::string>(args.begin() + 1, args.end()));
+  } catch (const std::exception& e) {
+    grainflow::cli::report_error(std::string("unexpected error: ") + e.what());
+    return grainflow::cli::exit_failure;
+  }
+}

@@ -1,0 +1,19 @@
+# The simulator library: headers are templates on the dimension; the .cpp files hold the
+# non-template parts, the explicit 2D/3D instantiations, configuration and run-file I/O.
+find_package(HDF5 REQUIRED COMPONENTS C)
+find_package(Boost 1.74 REQUIRED COMPONENTS program_options)
+
+add_library(grainflow_engine STATIC
+  config.cpp
+  h5_file.cpp
+  initial_state.cpp
+  progress.cpp
+  run_driver.cpp
+  run_file_reader.cpp
+  run_file_writer.cpp
+)
+target_include_directories(grainflow_engine PUBLIC ${PROJECT_SOURCE_DIR})
+target_include_directories(grainflow_engine SYSTEM PUBLIC ${HDF5_INCLUDE_DIRS})
+target_link_libraries(grainflow_engine PUBLIC grainflow_options Eigen3::Eigen ${HDF5_C_LIBRARIES}
+  Boost::program_options)
+target_compile_definitions(grainflow_engine PUBLIC ${HDF5_C_DEFINITIONS})

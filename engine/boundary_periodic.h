@@ -1,0 +1,91 @@
+#pragma once
+// Fully periodic box (homogeneous cooling). Every boundary answers the same questions of the event
+// loop: pair separation (minimum image), neighbour cells, what happens when a particle crosses a
+// cell face, walls, prediction horizon and streaming velocity. Nobody asks a boundary what it is.
+#include <stdexcept>
+#include <string>
+
+#include "engine/cell_grid.h"
+#include "engine/predict.h"
+#include "engine/random.h"
+
+namespace grainflow {
+
+/// Wraps coordinate `c` of a periodic axis with n cells.
+inline int wrap_cell(int c, int n) { return c < 0 ? c + n : (c >= n ? c - n : c); }
+
+/// Minimum-image component for |r| < L (particles are kept inside the box): a branch, not remainder().
+inline double minimum_image(double r, double length) {
+  const double half = 0.5 * length;
+  return r > half ? r - length : (r < -half ? r + length : r);
+}
+
+template <int D>
+class PeriodicBoundary {
+ public:
+  using Coords = typename CellGrid<D>::Coords;
+
+  explicit PeriodicBoundary(const Vec<D>& box) : box_(box) {}
+
+  const Vec<D>& box() const { return box_; }
+
+  /// The grid must have ≥ 3 cells per axis so that the 3^D neighbour cells are distinct.
+  void attach_grid(const CellGrid<D>& grid) const {
+    for (int k = 0; k < D; ++k)
+      if (grid.count(k) < 3)
+        throw std::invalid_argument("box edge " + std::to_string(box_[k]) +
+                                    " σ is too short: periodic axes need ≥ 3 cells of side ≥ σ (edge ≥ 3σ)");
+  }
+
+  /// Separation r = r_i − r_j (minimum image) and relative velocity v = v_i − v_j at time t.
+  void pair(const Vec<D>& ri, const Vec<D>& vi, const Vec<D>& rj, const Vec<D>& vj, double /*t*/, Vec<D>& r,
+            Vec<D>& v) const {
+    for (int k = 0; k < D; ++k) r[k] = minimum_image(ri[k] - rj[k], box_[k]);
+    v = vi - vj;
+  }
+
+  template <class F>
+  void for_each_neighbour_cell(const CellGrid<D>& grid, const Coords& c, double /*t*/, F&& visit) const {
+    Coords n{};
+    for_each_offset<0>(grid, c, n, visit);
+  }
+
+  /// Particle crosses the face of its cell along `axis` in direction `direction` (±1).
+  void cross_face(const CellGrid<D>& grid, Coords& c, int axis, int direction, Vec<D>& x, Vec<D>& /*v*/,
+                  double /*t*/) const {
+    c[axis] += direction;
+    if (c[axis] < 0) {
+      c[axis] = grid.count(axis) - 1;
+      x[axis] += box_[axis];
+    } else if (c[axis] >= grid.count(axis)) {
+      c[axis] = 0;
+      x[axis] -= box_[axis];
+    }
+  }
+
+  ExitPrediction wall_delay(const Vec<D>& /*x*/, const Vec<D>& /*v*/, const Vec<D>& /*acceleration*/) const {
+    return {};
+  }
+  void wall_collide(int /*direction*/, Vec<D>& /*v*/) {}
+
+  double rescan_delay(const Coords& /*c*/, double /*t*/) const { return never; }
+
+  Vec<D> streaming_velocity(const Vec<D>& /*x*/) const { return Vec<D>::Zero(); }
+
+ private:
+  template <int K, class F>
+  void for_each_offset(const CellGrid<D>& grid, const Coords& c, Coords& n, F& visit) const {
+    if constexpr (K == D) {
+      visit(grid.linear(n));
+    } else {
+      for (int d = -1; d <= 1; ++d) {
+        n[K] = wrap_cell(c[K] + d, grid.count(K));
+        for_each_offset<K + 1>(grid, c, n, visit);
+      }
+    }
+  }
+
+  Vec<D> box_;
+};
+
+}  // namespace grainflow

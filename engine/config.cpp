@@ -1,0 +1,219 @@
+#include "engine/config.h"
+
+#include <boost/program_options.hpp>
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <limits>
+#include <sstream>
+
+namespace po = boost::program_options;
+
+namespace grainflow {
+namespace {
+
+struct KeySpec {
+  const char* key;
+  const char* default_value;
+  const char* help;
+};
+
+// The public interface: every key, its default and its allowed range.
+const KeySpec key_specs[] = {
+    {"system.geometry", "hcs", "hcs | shear | conduction"},
+    {"system.dimension", "3", "2 or 3"},
+    {"system.particles", "1000", "number of particles N, 2 … 10^8"},
+    {"system.packing_fraction", "0.3", "φ, 0 < φ ≤ 0.45 (3D) or 0.60 (2D)"},
+    {"system.restitution", "0.85", "normal restitution e, 0 < e ≤ 1"},
+    {"system.seed", "1", "random seed, integer ≥ 0"},
+    {"system.initial_temperature", "1", "T0 > 0 (hcs, shear: initial temperature)"},
+    {"run.collisions_per_particle", "100", "stop at τ = 2 × collisions / N, > 0"},
+    {"run.time", "0", "optional stop time > 0 (0: stop by collisions only)"},
+    {"output.file", "run.h5", "run file path (H5MD); `-o` overrides"},
+    {"output.sample_interval", "1", "collisions per particle between samples, > 0"},
+    {"output.snapshot_interval", "0", "collisions per particle between particle snapshots, ≥ 0 (0: first and last)"},
+    {"collision.tc_time", "0", "TC-model contact duration t_c ≥ 0 (0: off)"},
+    {"shear.rate", "1", "shear rate γ̇ > 0 (shear)"},
+    {"conduction.cold_temperature", "1", "T_c > 0 of the wall at x = 0 (conduction)"},
+    {"conduction.hot_temperature", "4", "T_h > 0 of the wall at x = L_x (conduction)"},
+    {"conduction.external_force", "0", "body force F_x per particle (conduction), |F| L_x < 20 T_c"},
+    {"conduction.aspect_ratio", "2", "L_x / L_y, 0.25 … 50 (conduction; L_z = L_y)"},
+};
+
+[[noreturn]] void reject(const std::string& key, const std::string& value, const std::string& allowed) {
+  throw ConfigError(key + " = '" + value + "' is not allowed: expected " + allowed);
+}
+
+double to_double(const std::string& key, const std::string& text, const std::string& allowed) {
+  errno = 0;
+  char* end = nullptr;
+  const double v = std::strtod(text.c_str(), &end);
+  if (text.empty() || end == text.c_str() || *end != '\0' || errno == ERANGE || !std::isfinite(v))
+    reject(key, text, "a finite number, " + allowed);
+  return v;
+}
+
+std::int64_t to_integer(const std::string& key, const std::string& text, const std::string& allowed) {
+  errno = 0;
+  char* end = nullptr;
+  const long long v = std::strtoll(text.c_str(), &end, 10);
+  if (text.empty() || end == text.c_str() || *end != '\0' || errno == ERANGE) reject(key, text, "an integer, " + allowed);
+  return v;
+}
+
+std::string trim(const std::string& s) {
+  const auto b = s.find_first_not_of(" \t\r\n");
+  if (b == std::string::npos) return "";
+  const auto e = s.find_last_not_of(" \t\r\n");
+  return s.substr(b, e - b + 1);
+}
+
+po::options_description make_description() {
+  po::options_description desc;
+  for (const KeySpec& k : key_specs) desc.add_options()(k.key, po::value<std::string>(), k.help);
+  return desc;
+}
+
+void store_ini(std::istream& in, const po::options_description& desc, po::variables_map& vm, const std::string& origin) {
+  try {
+    po::store(po::parse_config_file(in, desc, false), vm);
+  } catch (const po::unknown_option& e) {
+    throw ConfigError("unknown key '" + e.get_option_name() + "' in " + origin +
+                      " (see `grainflow run --help` for the list of keys)");
+  } catch (const po::multiple_occurrences& e) {
+    throw ConfigError("key '" + e.get_option_name() + "' given twice in " + origin);
+  } catch (const po::error& e) {
+    throw ConfigError(origin + ": " + e.what());
+  }
+}
+
+RunConfig resolve(const po::variables_map& vm) {
+  std::map<std::string, std::string> raw;
+  for (const KeySpec& k : key_specs) raw[k.key] = vm.count(k.key) ? trim(vm[k.key].as<std::string>()) : k.default_value;
+  RunConfig c;
+  c.resolved = raw;
+  const std::string& g = raw["system.geometry"];
+  if (g == "hcs") c.geometry = Geometry::hcs;
+  else if (g == "shear") c.geometry = Geometry::shear;
+  else if (g == "conduction") c.geometry = Geometry::conduction;
+  else reject("system.geometry", g, "one of hcs, shear, conduction");
+
+  const auto dim = to_integer("system.dimension", raw["system.dimension"], "2 or 3");
+  if (dim != 2 && dim != 3) reject("system.dimension", raw["system.dimension"], "2 or 3");
+  c.dimension = static_cast<int>(dim);
+
+  c.particles = to_integer("system.particles", raw["system.particles"], "2 ≤ N ≤ 100000000");
+  if (c.particles < 2 || c.particles > 100000000) reject("system.particles", raw["system.particles"], "2 ≤ N ≤ 100000000");
+
+  const double phi_max = maximum_packing_fraction(c.dimension);
+  const std::string phi_range = "0 < φ ≤ " + std::to_string(phi_max).substr(0, 4) + " in " + std::to_string(c.dimension) + "D";
+  c.packing_fraction = to_double("system.packing_fraction", raw["system.packing_fraction"], phi_range);
+  if (!(c.packing_fraction > 0.0 && c.packing_fraction <= phi_max))
+    reject("system.packing_fraction", raw["system.packing_fraction"], phi_range);
+
+  c.restitution = to_double("system.restitution", raw["system.restitution"], "0 < e ≤ 1");
+  if (!(c.restitution > 0.0 && c.restitution <= 1.0)) reject("system.restitution", raw["system.restitution"], "0 < e ≤ 1");
+
+  const auto seed = to_integer("system.seed", raw["system.seed"], "an integer ≥ 0");
+  if (seed < 0) reject("system.seed", raw["system.seed"], "an integer ≥ 0");
+  c.seed = static_cast<std::uint64_t>(seed);
+
+  auto positive = [&](const char* key, double& out, const char* allowed) {
+    out = to_double(key, raw[key], allowed);
+    if (!(out > 0.0)) reject(key, raw[key], allowed);
+  };
+  auto non_negative = [&](const char* key, double& out, const char* allowed) {
+    out = to_double(key, raw[key], allowed);
+    if (!(out >= 0.0)) reject(key, raw[key], allowed);
+  };
+  positive("system.initial_temperature", c.initial_temperature, "T0 > 0");
+  positive("run.collisions_per_particle", c.collisions_per_particle, "τ > 0 collisions per particle");
+  non_negative("run.time", c.time, "t ≥ 0 (0: no time limit)");
+  positive("output.sample_interval", c.sample_interval, "> 0 collisions per particle");
+  non_negative("output.snapshot_interval", c.snapshot_interval, "≥ 0 collisions per particle");
+  non_negative("collision.tc_time", c.tc_time, "t_c ≥ 0 (0: TC model off)");
+  positive("shear.rate", c.shear_rate, "γ̇ > 0");
+  positive("conduction.cold_temperature", c.cold_temperature, "T_c > 0");
+  positive("conduction.hot_temperature", c.hot_temperature, "T_h > 0");
+  c.external_force = to_double("conduction.external_force", raw["conduction.external_force"], "F_x (any sign)");
+  c.aspect_ratio = to_double("conduction.aspect_ratio", raw["conduction.aspect_ratio"], "0.25 ≤ L_x/L_y ≤ 50");
+  if (!(c.aspect_ratio >= 0.25 && c.aspect_ratio <= 50.0))
+    reject("conduction.aspect_ratio", raw["conduction.aspect_ratio"], "0.25 ≤ L_x/L_y ≤ 50");
+  c.file = raw["output.file"];
+  if (c.file.empty()) reject("output.file", c.file, "a file path");
+  if (c.sample_interval > c.collisions_per_particle)
+    reject("output.sample_interval", raw["output.sample_interval"],
+           "at most run.collisions_per_particle = " + raw["run.collisions_per_particle"]);
+  return c;
+}
+
+}  // namespace
+
+std::string to_string(Geometry g) {
+  switch (g) {
+    case Geometry::hcs: return "hcs";
+    case Geometry::shear: return "shear";
+    case Geometry::conduction: return "conduction";
+  }
+  return "?";
+}
+
+double maximum_packing_fraction(int dimension) { return dimension == 3 ? 0.45 : 0.60; }
+
+const std::vector<std::pair<std::string, std::string>>& config_keys() {
+  static const std::vector<std::pair<std::string, std::string>> keys = [] {
+    std::vector<std::pair<std::string, std::string>> out;
+    for (const KeySpec& k : key_specs) out.emplace_back(k.key, std::string(k.help) + " [default " + k.default_value + "]");
+    return out;
+  }();
+  return keys;
+}
+
+std::string RunConfig::to_ini() const {
+  std::ostringstream out;
+  std::string section;
+  for (const auto& [key, value] : resolved) {
+    const auto dot = key.find('.');
+    const std::string s = key.substr(0, dot);
+    if (s != section) {
+      out << (section.empty() ? "" : "\n") << '[' << s << "]\n";
+      section = s;
+    }
+    out << key.substr(dot + 1) << " = " << value << '\n';
+  }
+  return out.str();
+}
+
+RunConfig parse_config_text(const std::string& ini_text, const std::vector<std::string>& overrides) {
+  const po::options_description desc = make_description();
+  po::variables_map vm;
+  for (const std::string& o : overrides) {
+    const auto eq = o.find('=');
+    if (eq == std::string::npos || eq == 0)
+      throw ConfigError("--set '" + o + "' is not of the form section.key=value");
+    const std::string key = trim(o.substr(0, eq));
+    const auto dot = key.find('.');
+    if (dot == std::string::npos)
+      throw ConfigError("--set '" + o + "': the key must be section.key (e.g. system.particles=1000)");
+    std::istringstream in("[" + key.substr(0, dot) + "]\n" + key.substr(dot + 1) + "=" + o.substr(eq + 1) + "\n");
+    store_ini(in, desc, vm, "--set " + key);
+  }
+  std::istringstream in(ini_text);
+  store_ini(in, desc, vm, "the configuration file");
+  return resolve(vm);
+}
+
+RunConfig load_config(const std::string& ini_path, const std::vector<std::string>& overrides) {
+  std::string text;
+  if (!ini_path.empty()) {
+    std::ifstream in(ini_path);
+    if (!in) throw ConfigError("cannot read configuration file '" + ini_path + "'");
+    std::ostringstream buffer;
+    buffer << in.rdbuf();
+    text = buffer.str();
+  }
+  return parse_config_text(text, overrides);
+}
+
+}  // namespace grainflow

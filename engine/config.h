@@ -1,0 +1,65 @@
+#pragma once
+// Run configuration: the keys of config.ini and of `--set section.key=value`, resolved, typed and
+// validated. Every rejection names the key and its allowed range (ConfigError → exit code 2).
+#include <cstdint>
+#include <map>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace grainflow {
+
+class ConfigError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+enum class Geometry { hcs, shear, conduction };
+
+std::string to_string(Geometry g);
+
+struct RunConfig {
+  // [system]
+  Geometry geometry = Geometry::hcs;
+  int dimension = 3;                 ///< D ∈ {2, 3}
+  std::int64_t particles = 1000;     ///< N
+  double packing_fraction = 0.3;     ///< φ = N v_p / V
+  double restitution = 0.85;         ///< e ∈ (0, 1]
+  std::uint64_t seed = 1;
+  double initial_temperature = 1.0;  ///< T0 (the energy unit for hcs)
+  // [run]
+  double collisions_per_particle = 100.0;  ///< stop at τ = 2 N_coll / N
+  double time = 0.0;                       ///< optional stop time (0: unset)
+  // [output]
+  std::string file = "run.h5";
+  double sample_interval = 1.0;      ///< collisions per particle between samples
+  double snapshot_interval = 0.0;    ///< collisions per particle between particle snapshots (0: first and last only)
+  // [collision]
+  double tc_time = 0.0;              ///< TC model contact duration t_c (0: off)
+  // [shear]
+  double shear_rate = 1.0;           ///< γ̇ (the inverse time unit for shear)
+  // [conduction]
+  double cold_temperature = 1.0;     ///< T_c at x = 0 (the energy unit for conduction)
+  double hot_temperature = 4.0;      ///< T_h at x = L_x
+  double external_force = 0.0;       ///< F_x per particle (negative: from the hot wall towards the cold one)
+  double aspect_ratio = 2.0;         ///< L_x / L_y (L_z = L_y)
+
+  /// Every key with its resolved value, in INI form (written to the run file's /parameters).
+  std::map<std::string, std::string> resolved;
+  std::string to_ini() const;
+};
+
+/// The allowed keys with a one-line description and range (for --help and error messages).
+const std::vector<std::pair<std::string, std::string>>& config_keys();
+
+/// Reads an INI file (may be empty: no file) and `--set key=value` overrides (which win),
+/// validates everything and returns the resolved configuration.
+RunConfig load_config(const std::string& ini_path, const std::vector<std::string>& overrides);
+
+/// Reads configuration from INI text (used by tests and by the resume path).
+RunConfig parse_config_text(const std::string& ini_text, const std::vector<std::string>& overrides);
+
+/// Largest packing fraction the initial-state preparation reaches for each dimension.
+double maximum_packing_fraction(int dimension);
+
+}  // namespace grainflow

@@ -1,0 +1,218 @@
+#pragma once
+// Calendar queue over event slots: O(1) amortised insert, update and pop.
+//
+// Time is cut into buckets of width w. A "year" of B buckets (B a power of two ≥ 2 × slots) holds
+// the near future as unsorted doubly linked lists; later events wait in one overflow list that is
+// redistributed when the year rolls over. Only the bucket containing the earliest events is kept
+// sorted, in a small indexed binary heap with the same (time, slot) key as BinaryHeapQueue, so both
+// queues pop identical sequences. The width adapts to the measured event rate (target: ~2 events
+// per bucket), which matters in the homogeneous cooling state, whose event rate falls by orders of
+// magnitude during a run. This is the structure of Smallenburg's EDMD queue and of Brown's
+// calendar queue (Commun. ACM 31, 1220, 1988).
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <vector>
+
+#include "engine/event_queue_heap.h"
+
+namespace grainflow {
+
+class CalendarQueue {
+ public:
+  using Slot = std::uint32_t;
+
+  /// `event_spacing_hint`: expected time between consecutive events (system-wide), used for the
+  /// first bucket width; it adapts afterwards.
+  void reset(std::size_t slots, double event_spacing_hint) {
+    std::size_t buckets = 16;
+    while (buckets < 2 * slots) buckets *= 2;
+    mask_ = buckets - 1;
+    head_.assign(buckets + 1, none);
+    next_.assign(slots, none);
+    prev_.assign(slots, none);
+    list_.assign(slots, not_queued);
+    time_.assign(slots, never);
+    heap_.reset(slots);
+    count_ = 0;
+    in_buckets_ = 0;
+    in_overflow_ = 0;
+    width_ = event_spacing_hint > 0.0 && std::isfinite(event_spacing_hint) ? 2.0 * event_spacing_hint : 1.0;
+    current_ = 0;
+    year_ = 0;
+    opened_ = 0;
+    moved_ = 0;
+  }
+
+  std::size_t slots() const { return time_.size(); }
+  bool empty() const { return count_ == 0; }
+  std::size_t size() const { return count_; }
+  double time_of(Slot s) const { return time_[s]; }
+  bool contains(Slot s) const { return list_[s] != not_queued; }
+  double bucket_width() const { return width_; }
+
+  /// Schedules slot s at time t, replacing any earlier entry; t = never removes it.
+  void update(Slot s, double t) {
+    remove(s);
+    if (t == never) return;
+    time_[s] = t;
+    ++count_;
+    insert(s);
+  }
+
+  void remove(Slot s) {
+    const std::uint32_t where = list_[s];
+    if (where == not_queued) return;
+    if (where == in_heap) {
+      heap_.remove(s);
+    } else {
+      unlink(s, where);
+    }
+    list_[s] = not_queued;
+    time_[s] = never;
+    --count_;
+  }
+
+  /// The earliest slot; the queue must not be empty.
+  Slot top() {
+    open_until_nonempty();
+    return heap_.top();
+  }
+  double top_time() {
+    if (count_ == 0) return never;
+    open_until_nonempty();
+    return heap_.top_time();
+  }
+
+ private:
+  static constexpr std::uint32_t none = 0xFFFFFFFFu;
+  static constexpr std::uint32_t not_queued = 0xFFFFFFFFu;
+  static constexpr std::uint32_t in_heap = 0xFFFFFFFEu;
+  // Rebuild when a year's mean bucket load leaves [low, high] (target 2 events per bucket).
+  static constexpr double load_low = 0.25, load_high = 8.0, load_target = 2.0;
+
+  std::int64_t bucket_index(double t) const { return static_cast<std::int64_t>(std::floor(t / width_)); }
+  std::uint32_t overflow() const { return static_cast<std::uint32_t>(mask_ + 1); }
+
+  void insert(Slot s) {
+    const std::int64_t a = bucket_index(time_[s]);
+    if (a <= current_) {
+      list_[s] = in_heap;
+      heap_.update(s, time_[s]);
+      return;
+    }
+    const std::uint32_t where = a < year_ + static_cast<std::int64_t>(mask_ + 1)
+                                    ? static_cast<std::uint32_t>(a & static_cast<std::int64_t>(mask_))
+                                    : overflow();
+    link(s, where);
+  }
+
+  void link(Slot s, std::uint32_t where) {
+    ++(where == overflow() ? in_overflow_ : in_buckets_);
+    list_[s] = where;
+    prev_[s] = none;
+    next_[s] = head_[where];
+    if (head_[where] != none) prev_[head_[where]] = s;
+    head_[where] = s;
+  }
+
+  void unlink(Slot s, std::uint32_t where) {
+    --(where == overflow() ? in_overflow_ : in_buckets_);
+    if (prev_[s] != none) next_[prev_[s]] = next_[s]; else head_[where] = next_[s];
+    if (next_[s] != none) prev_[next_[s]] = prev_[s];
+  }
+
+  /// Moves every slot of list `where` into the heap (its bucket has become the current one).
+  std::size_t drain_into_heap(std::uint32_t where) {
+    std::size_t n = 0;
+    for (Slot s = head_[where]; s != none;) {
+      const Slot nxt = next_[s];
+      list_[s] = in_heap;
+      heap_.update(s, time_[s]);
+      s = nxt;
+      ++n;
+    }
+    head_[where] = none;
+    in_buckets_ -= n;
+    return n;
+  }
+
+  /// Re-files the overflow list against the current year.
+  void redistribute_overflow() {
+    Slot s = head_[overflow()];
+    head_[overflow()] = none;
+    in_overflow_ = 0;
+    while (s != none) {
+      const Slot nxt = next_[s];
+      insert(s);
+      s = nxt;
+    }
+  }
+
+  void open_until_nonempty() {
+    while (heap_.empty()) {
+      if (in_buckets_ == 0) {  // nothing this year: jump straight to the earliest overflow event
+        jump_to_overflow_minimum();
+        continue;
+      }
+      ++current_;
+      if (current_ >= year_ + static_cast<std::int64_t>(mask_ + 1)) {
+        year_ = current_;
+        redistribute_overflow();
+      }
+      const std::size_t n = drain_into_heap(static_cast<std::uint32_t>(current_ & static_cast<std::int64_t>(mask_)));
+      note_bucket_load(n);
+    }
+  }
+
+  void jump_to_overflow_minimum() {
+    double t_min = never;
+    for (Slot s = head_[overflow()]; s != none; s = next_[s]) t_min = std::min(t_min, time_[s]);
+    current_ = bucket_index(t_min);
+    year_ = current_;
+    redistribute_overflow();
+  }
+
+  void note_bucket_load(std::size_t n) {
+    ++opened_;
+    moved_ += n;
+    if (opened_ < mask_ + 1) return;
+    const double load = static_cast<double>(moved_) / static_cast<double>(opened_);
+    opened_ = 0;
+    moved_ = 0;
+    if (load > load_high || (load < load_low && load > 0.0)) rebuild(width_ * load_target / load);
+  }
+
+  /// Re-files every queued slot under a new bucket width.
+  void rebuild(double new_width) {
+    std::vector<Slot> queued;
+    queued.reserve(count_);
+    double t_min = never;
+    for (Slot s = 0; s < time_.size(); ++s) {
+      if (list_[s] == not_queued) continue;
+      queued.push_back(s);
+      t_min = std::min(t_min, time_[s]);
+    }
+    heap_.reset(time_.size());
+    std::fill(head_.begin(), head_.end(), none);
+    width_ = new_width;
+    current_ = bucket_index(t_min);
+    year_ = current_;
+    in_buckets_ = 0;
+    in_overflow_ = 0;
+    for (Slot s : queued) insert(s);
+  }
+
+  std::size_t mask_ = 0;
+  std::vector<std::uint32_t> head_;  // B bucket heads, then the overflow head
+  std::vector<Slot> next_, prev_;
+  std::vector<std::uint32_t> list_;  // which list a slot is in (bucket, overflow, heap, none)
+  std::vector<double> time_;
+  BinaryHeapQueue heap_;             // the current bucket, sorted
+  std::size_t count_ = 0, in_buckets_ = 0, in_overflow_ = 0;  // queued; in year buckets; in overflow
+  double width_ = 1.0;
+  std::int64_t current_ = 0, year_ = 0;
+  std::size_t opened_ = 0, moved_ = 0;
+};
+
+}  // namespace grainflow

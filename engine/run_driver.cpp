@@ -1,0 +1,274 @@
+#include "engine/run_driver.h"
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <memory>
+#include <optional>
+#include <sstream>
+
+#include "engine/boundary_lees_edwards.h"
+#include "engine/boundary_periodic.h"
+#include "engine/boundary_thermal_walls.h"
+#include "engine/observe_stress.h"
+#include "engine/observe_thermo.h"
+#include "engine/observe_walls.h"
+#include "engine/prepare_state.h"
+#include "engine/progress.h"
+#include "engine/run_file_schema.h"
+#include "engine/run_file_writer.h"
+
+namespace grainflow {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+std::string format_number(double v) {
+  std::ostringstream out;
+  out.precision(17);
+  out << v;
+  return out.str();
+}
+
+/// Box edges for N particles at packing fraction φ: cubic (square) for hcs and shear; for
+/// conduction L_x = aspect × L_y with the other edges equal to L_y.
+template <int D>
+Vec<D> box_for(const RunConfig& c) {
+  const double volume = static_cast<double>(c.particles) * particle_volume<D>(1.0) / c.packing_fraction;
+  const double aspect = c.geometry == Geometry::conduction ? c.aspect_ratio : 1.0;
+  const double side = std::pow(volume / aspect, 1.0 / D);
+  Vec<D> box = Vec<D>::Constant(side);
+  box[0] = aspect * side;
+  return box;
+}
+
+template <int D>
+Frame make_frame(const SystemView<D>& s, FrameGeometry geometry, double shear_rate, double offset) {
+  Frame f;
+  f.dimension = D;
+  f.geometry = geometry;
+  for (int k = 0; k < D; ++k) f.box[static_cast<std::size_t>(k)] = s.box[k];
+  f.time = s.time;
+  f.collisions_per_particle = 2.0 * static_cast<double>(s.collisions) / static_cast<double>(s.particles.size());
+  f.shear_rate = shear_rate;
+  f.shear_offset = offset;
+  const std::size_t n = s.particles.size();
+  f.positions.resize(n * D);
+  f.velocities.resize(n * D);
+  for (std::size_t i = 0; i < n; ++i)
+    for (int k = 0; k < D; ++k) {
+      f.positions[i * D + static_cast<std::size_t>(k)] = s.particles.position[i][k];
+      f.velocities[i * D + static_cast<std::size_t>(k)] = s.particles.velocity[i][k];
+    }
+  return f;
+}
+
+template <class B>
+double offset_of(const B& b, double t) {
+  if constexpr (std::is_same_v<B, LeesEdwardsBoundary<2>> || std::is_same_v<B, LeesEdwardsBoundary<3>>)
+    return b.offset(t);
+  else
+    return 0.0;
+}
+
+/// The common sampling loop for every geometry.
+template <int D, class Boundary>
+RunSummary run_system(const RunConfig& cfg, const RunOptions& opt, Boundary boundary, ParticleStore<D> particles,
+                      const Kinematics<D>& kin, FrameGeometry geometry, std::map<std::string, std::string> extra,
+                      double preparation_seconds) {
+  SimulationSettings<D> settings;
+  settings.rule.restitution = cfg.restitution;
+  settings.rule.tc_time = cfg.tc_time;
+  settings.acceleration = kin.acceleration;
+  Simulation<D, Boundary> sim(std::move(boundary), std::move(particles), settings);
+
+  const std::size_t n = static_cast<std::size_t>(cfg.particles);
+  const Vec<D> box = sim.boundary().box();
+  const double volume = box.prod();
+  const double wall_area = volume / box[0];
+  PressureTensorObserver<D> stress(kin);
+  WallFluxObserver<D> walls;
+  sim.add_observer(stress);
+  const bool has_walls = geometry == FrameGeometry::walls_x;
+  if (has_walls) sim.add_observer(walls);
+
+  RunSummary summary;
+  summary.output = opt.output.empty() ? cfg.file : opt.output;
+  summary.preparation_seconds = preparation_seconds;
+  RunFileWriter writer(summary.output, cfg,
+                       make_frame<D>(sim.view(), geometry, kin.shear_rate, offset_of(sim.boundary(), sim.time())),
+                       extra);
+  namespace ob = run_file::observable;
+  const hsize_t d = D;
+  writer.declare_observable(ob::collisions_per_particle, {}, run_file::dimensionless);
+  writer.declare_observable(ob::temperature, {}, run_file::energy_unit);
+  writer.declare_observable(ob::kinetic_energy, {}, run_file::energy_unit);
+  writer.declare_observable(ob::velocity_kurtosis, {}, run_file::dimensionless);
+  writer.declare_observable(ob::pressure_tensor, {d, d}, run_file::pressure_unit);
+  writer.declare_observable(ob::energy_dissipated, {}, run_file::energy_unit);
+  writer.declare_observable(ob::dissipation_rate, {}, run_file::dissipation_rate_unit);
+  writer.declare_observable(ob::tc_elastic_fraction, {}, run_file::dimensionless);
+  if (has_walls) writer.declare_observable("wall_heat_flux", {2}, "T_ref/(sigma^(D-1)*sigma*sqrt(m/T_ref))");
+  writer.write_parameter("status", "running");
+
+  const auto target_collisions = static_cast<std::uint64_t>(std::llround(cfg.collisions_per_particle * n / 2.0));
+  auto collisions_at = [&](double tau) { return static_cast<std::uint64_t>(std::llround(tau * n / 2.0)); };
+  std::uint64_t sample_index = 0, snapshot_index = 0;
+  std::uint64_t last_tc = 0, last_coll = 0;
+
+  auto sample = [&](const SystemView<D>& s, bool force_snapshot) {
+    const ThermoSample<D> th = measure_thermo<D>(s, kin);
+    const auto interval = stress.close_interval(s, volume);
+    std::map<std::string, std::vector<double>> row;
+    const double tau = 2.0 * static_cast<double>(s.collisions) / static_cast<double>(n);
+    row[ob::collisions_per_particle] = {tau};
+    row[ob::temperature] = {th.temperature};
+    row[ob::kinetic_energy] = {th.kinetic_energy};
+    row[ob::velocity_kurtosis] = {th.kurtosis};
+    row[ob::pressure_tensor] = std::vector<double>(interval.pressure.data(), interval.pressure.data() + D * D);
+    row[ob::energy_dissipated] = {sim.energy_dissipated()};
+    row[ob::dissipation_rate] = {interval.dissipation_rate};
+    const std::uint64_t dc = s.collisions - last_coll;
+    row[ob::tc_elastic_fraction] = {dc > 0 ? static_cast<double>(sim.elastic_by_tc() - last_tc) / dc : 0.0};
+    last_tc = sim.elastic_by_tc();
+    last_coll = s.collisions;
+    if (has_walls) {
+      const auto q = walls.close_interval(s, wall_area);
+      row["wall_heat_flux"] = {q[0], q[1]};
+    }
+    writer.append_observables(static_cast<std::int64_t>(s.collisions), s.time, row);
+    const bool snapshot_due =
+        cfg.snapshot_interval > 0.0 && tau + 1e-9 >= static_cast<double>(snapshot_index) * cfg.snapshot_interval;
+    if (force_snapshot || snapshot_due) {
+      writer.append_frame(static_cast<std::int64_t>(s.collisions),
+                          make_frame<D>(s, geometry, kin.shear_rate, offset_of(sim.boundary(), s.time)));
+      while (cfg.snapshot_interval > 0.0 &&
+             static_cast<double>(snapshot_index) * cfg.snapshot_interval <= tau + 1e-9)
+        ++snapshot_index;
+    }
+    writer.flush();
+    summary.final_temperature = th.temperature;
+    return tau;
+  };
+
+  sample(sim.view(), true);
+  Progress progress("run " + to_string(cfg.geometry) + " N=" + std::to_string(n), cfg.collisions_per_particle,
+                    opt.progress);
+  const auto t0 = Clock::now();
+  if (cfg.time > 0.0) sim.set_time_trigger(cfg.time);
+  sample_index = 1;
+  sim.set_collision_trigger(std::min(target_collisions, collisions_at(sample_index * cfg.sample_interval)));
+  try {
+    sim.run([&](auto& s) {
+      const bool done = s.collisions() >= target_collisions || (cfg.time > 0.0 && s.time() >= cfg.time);
+      const double tau = sample(s.view(), done);
+      char detail[96];
+      std::snprintf(detail, sizeof detail, "τ=%.1f t=%.3g T=%.4g", tau, s.time(), summary.final_temperature);
+      progress.update(tau, detail);
+      if (done) return false;
+      while (collisions_at(sample_index * cfg.sample_interval) <= s.collisions()) ++sample_index;
+      s.set_collision_trigger(std::min(target_collisions, collisions_at(sample_index * cfg.sample_interval)));
+      return true;
+    });
+    summary.message = sim.collisions() >= target_collisions ? "reached run.collisions_per_particle" : "reached run.time";
+    writer.write_parameter("status", "complete");
+  } catch (const InelasticCollapse& e) {
+    sim.synchronize();
+    sample(sim.view(), true);
+    summary.collapsed = true;
+    summary.message = e.what();
+    writer.write_parameter("status", std::string("collapsed: ") + e.what());
+  }
+  writer.flush();
+  summary.wall_seconds = seconds_since(t0);
+  summary.collisions_per_particle = 2.0 * static_cast<double>(sim.collisions()) / static_cast<double>(n);
+  summary.time = sim.time();
+  summary.collisions_per_second =
+      summary.wall_seconds > 0 ? static_cast<double>(sim.collisions()) / summary.wall_seconds : 0.0;
+  char detail[128];
+  std::snprintf(detail, sizeof detail, "τ=%.1f, %.3g collisions/s, output %s", summary.collisions_per_particle,
+                summary.collisions_per_second, summary.output.c_str());
+  progress.finish(detail);
+  return summary;
+}
+
+template <int D>
+RunSummary run_dimension(const RunConfig& cfg, const RunOptions& opt) {
+  const Vec<D> box = box_for<D>(cfg);
+  const std::size_t n = static_cast<std::size_t>(cfg.particles);
+  Rng rng(cfg.seed);
+  PreparationReport report;
+  std::map<std::string, std::string> extra;
+  for (int k = 0; k < D; ++k) extra["box." + std::string(1, "xyz"[k])] = format_number(box[k]);
+  extra["diameter"] = "1";
+  extra["mass"] = "1";
+  const auto t0 = Clock::now();
+  auto note_preparation = [&] {
+    extra["preparation.method"] = report.method == PlacementMethod::lattice ? "lattice" : "random_insertion";
+    extra["preparation.compressed"] = report.compressed ? "lubachevsky_stillinger" : "no";
+    extra["preparation.collisions"] = std::to_string(report.collisions);
+  };
+  try {
+    switch (cfg.geometry) {
+      case Geometry::hcs: {
+        auto p = prepare_particles<D, PeriodicBoundary<D>>(
+            n, box, 1.0, {}, cfg.initial_temperature, rng, [&] { return PeriodicBoundary<D>(box); }, report);
+        note_preparation();
+        return run_system<D>(cfg, opt, PeriodicBoundary<D>(box), std::move(p), Kinematics<D>{},
+                             FrameGeometry::periodic, extra, seconds_since(t0));
+      }
+      case Geometry::shear: {
+        Kinematics<D> kin;
+        kin.shear_rate = cfg.shear_rate;
+        kin.shear_centre = 0.5 * box[1];
+        auto p = prepare_particles<D, PeriodicBoundary<D>>(
+            n, box, 1.0, {}, cfg.initial_temperature, rng, [&] { return PeriodicBoundary<D>(box); }, report);
+        for (std::size_t i = 0; i < p.size(); ++i) p.velocity[i] += kin.streaming_velocity(p.position[i]);
+        note_preparation();
+        return run_system<D>(cfg, opt, LeesEdwardsBoundary<D>(box, cfg.shear_rate), std::move(p), kin,
+                             FrameGeometry::lees_edwards, extra, seconds_since(t0));
+      }
+      case Geometry::conduction: {
+        Kinematics<D> kin;
+        kin.acceleration[0] = cfg.external_force;  // m = 1
+        const PlacementRegion walls{true};
+        Rng wall_rng(cfg.seed ^ 0x9E3779B97F4A7C15ull);
+        auto make = [&] {
+          return ThermalWallBoundary<D>(box, 1.0, cfg.cold_temperature, cfg.cold_temperature, 1.0, wall_rng);
+        };
+        auto p = prepare_particles<D, ThermalWallBoundary<D>>(n, box, 1.0, walls, cfg.cold_temperature, rng,
+                                                              make, report);
+        note_preparation();
+        return run_system<D>(cfg, opt,
+                             ThermalWallBoundary<D>(box, 1.0, cfg.cold_temperature, cfg.hot_temperature, 1.0, wall_rng),
+                             std::move(p), kin, FrameGeometry::walls_x, extra, seconds_since(t0));
+      }
+    }
+  } catch (const std::invalid_argument& e) {
+    throw ConfigError(std::string("the configured system cannot be built: ") + e.what() +
+                      " (change system.particles, system.packing_fraction or conduction.aspect_ratio)");
+  }
+  throw ConfigError("unknown geometry");
+}
+
+}  // namespace
+
+RunSummary execute_run(const RunConfig& config, const RunOptions& options) {
+  if (config.geometry == Geometry::conduction) {
+    const double l_x = config.dimension == 3 ? box_for<3>(config)[0] : box_for<2>(config)[0];
+    const double drop = std::abs(config.external_force) * l_x / config.cold_temperature;
+    if (drop >= 20.0)
+      throw ConfigError("conduction.external_force = " + format_number(config.external_force) +
+                        " would pile every particle on one wall: |F| L_x / T_c = " + format_number(drop) +
+                        " must be < 20");
+  }
+  if (config.geometry == Geometry::shear && config.restitution == 1.0 && config.time == 0.0 &&
+      config.collisions_per_particle > 1e6)
+    throw ConfigError("elastic simple shear (system.restitution = 1) heats without bound and has no steady state; "
+                      "set run.collisions_per_particle ≤ 1e6 or run.time");
+  return config.dimension == 3 ? run_dimension<3>(config, options) : run_dimension<2>(config, options);
+}
+
+}  // namespace grainflow

@@ -1,0 +1,48 @@
+#pragma once
+// The one definition of the run-file layout (H5MD 1.1): group and dataset names, shapes and units.
+// Every writer and reader uses these names; nothing else spells them.
+//
+// Units: σ = m = 1 and the energy unit T_ref is the configuration's reference temperature
+// (system.initial_temperature for hcs and shear, conduction.cold_temperature for conduction);
+// time is in σ√(m/T_ref). /parameters/units states this in every file.
+#include <string>
+
+namespace grainflow::run_file {
+
+inline constexpr const char* h5md_group = "/h5md";
+inline constexpr const char* particles_group = "/particles/all";
+inline constexpr const char* box_group = "/particles/all/box";
+inline constexpr const char* box_edges = "/particles/all/box/edges";  ///< step/time/value, value D×D per frame
+inline constexpr const char* position = "/particles/all/position";   ///< value: frames × N × D, unit sigma
+inline constexpr const char* velocity = "/particles/all/velocity";   ///< value: frames × N × D, lab frame
+inline constexpr const char* lees_edwards_group = "/particles/all/box/lees_edwards";  ///< offset (step/time/value), direction, normal
+inline constexpr const char* observables_group = "/observables";
+inline constexpr const char* parameters_group = "/parameters";
+inline constexpr const char* parameters_config = "/parameters/config";    ///< the resolved INI text
+inline constexpr const char* parameters_version = "/parameters/version";  ///< grainflow version string
+inline constexpr const char* results_group = "/results";                  ///< analysis results (written by `analyze`)
+
+inline constexpr const char* length_unit = "sigma";
+inline constexpr const char* time_unit = "sigma*sqrt(m/T_ref)";
+inline constexpr const char* velocity_unit = "sqrt(T_ref/m)";
+inline constexpr const char* energy_unit = "T_ref";
+inline constexpr const char* pressure_unit = "T_ref/sigma^D";
+inline constexpr const char* dissipation_rate_unit = "T_ref/(sigma^D*sigma*sqrt(m/T_ref))";
+inline constexpr const char* dimensionless = "1";
+
+/// Observables sampled every output.sample_interval (each a step/time/value element under /observables).
+namespace observable {
+inline constexpr const char* collisions_per_particle = "collisions_per_particle";  ///< τ = 2 N_coll / N
+inline constexpr const char* temperature = "temperature";                          ///< T = m⟨c²⟩/D
+inline constexpr const char* kinetic_energy = "kinetic_energy";                    ///< ½ m Σ c² (peculiar)
+inline constexpr const char* velocity_kurtosis = "velocity_kurtosis";              ///< a2
+inline constexpr const char* pressure_tensor = "pressure_tensor";                  ///< D×D, averaged over the interval
+inline constexpr const char* energy_dissipated = "energy_dissipated";              ///< cumulative collisional loss
+inline constexpr const char* dissipation_rate = "dissipation_rate";                ///< Γ over the interval, per volume
+inline constexpr const char* tc_elastic_fraction = "tc_elastic_fraction";          ///< TC-elastic collisions / all, per interval
+}  // namespace observable
+
+/// Full path of an observable's element group.
+inline std::string observable_path(const std::string& name) { return std::string(observables_group) + "/" + name; }
+
+}  // namespace grainflow::run_file

@@ -1,0 +1,42 @@
+#pragma once
+// Writes a run file in H5MD 1.1 (layout in run_file_schema.h): header, parameters, particle
+// frames and sampled observables. The file is flushed after every sample so that a run killed at
+// any moment leaves a readable file holding every completed sample.
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "engine/config.h"
+#include "engine/frame.h"
+#include "engine/h5_file.h"
+
+namespace grainflow {
+
+class RunFileWriter {
+ public:
+  /// Creates (truncates) the file and writes /h5md, /parameters and the /particles/all/box group.
+  RunFileWriter(const std::string& path, const RunConfig& config, const Frame& layout,
+                const std::map<std::string, std::string>& extra_parameters);
+
+  /// Declares an observable (before the first append_observables): `shape` {} scalar, {D} vector, {D, D} tensor.
+  void declare_observable(const std::string& name, const std::vector<hsize_t>& shape, const std::string& unit);
+  /// Appends one sample of every declared observable (all share one step/time clock).
+  void append_observables(std::int64_t step, double time, const std::map<std::string, std::vector<double>>& values);
+  /// Appends a particle frame: positions, velocities, box edges (and the Lees–Edwards offset).
+  void append_frame(std::int64_t step, const Frame& frame);
+  void write_parameter(const std::string& name, const std::string& value);
+  void flush();
+  hid_t file() const { return file_.id(); }
+
+ private:
+  h5::Handle file_;
+  int dimension_;
+  std::size_t particles_;
+  FrameGeometry geometry_;
+  std::vector<std::string> order_;
+  std::map<std::string, std::unique_ptr<h5::TimeSeries>> observables_;
+  std::unique_ptr<h5::TimeSeries> position_, velocity_, edges_, offset_;
+};
+
+}  // namespace grainflow

@@ -1,0 +1,363 @@
+#pragma once
+// The event loop: queue → predict → resolve → notify observers.
+//
+// One event is scheduled per particle (its earliest predicted event: a collision, a cell-face
+// crossing, a wall hit or a forced rescan), plus one system slot for time-based work. A collision
+// event stores its partner's collision counter; if the partner's velocity has changed since, the
+// event is stale and the particle is simply re-predicted when it surfaces ("lazy invalidation").
+// This is correct because every particle whose trajectory changes re-predicts against all of its
+// neighbours, so for every pair that will collide at least one of the two holds an event no later
+// than that collision.
+#include <cmath>
+#include <cstdint>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "engine/cell_grid.h"
+#include "engine/collision_rule.h"
+#include "engine/event_queue_calendar.h"
+#include "engine/observer.h"
+#include "engine/particle_store.h"
+#include "engine/predict.h"
+
+namespace grainflow {
+
+/// Thrown when the collision rate diverges (inelastic collapse) or time stops advancing.
+class InelasticCollapse : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// Thrown in order-checking mode if an event would be processed before its predecessor.
+class EventOrderViolation : public std::logic_error {
+ public:
+  using std::logic_error::logic_error;
+};
+
+template <int D>
+struct SimulationSettings {
+  double diameter = 1.0;                       ///< σ
+  CollisionRule rule;                          ///< e, t_c, m
+  Vec<D> acceleration = Vec<D>::Zero();        ///< uniform body force per unit mass (F/m)
+  double min_cell_side = 1.0;                  ///< cell side ≥ σ (in σ units)
+  bool check_event_order = false;              ///< assertion mode: every event time ≥ the previous one
+  /// Collapse guard: collisions per particle per thermal time σ/√(T/m) above which the run is
+  /// declared collapsed. A homogeneous hard-sphere fluid reaches ω σ/√(T/m) ≈ 40 at φ = 0.5 (3D);
+  /// inelastic collapse drives it to infinity, so 10⁴ separates the two by orders of magnitude.
+  double collapse_rate_limit = 1.0e4;
+  /// dσ/dt: Lubachevsky–Stillinger growth of the contact distance, for preparing dense states only
+  /// (σ(t) = diameter + growth·(t − start)); 0 in every physical run.
+  double diameter_growth_rate = 0.0;
+};
+
+template <int D, class Boundary, class Queue = CalendarQueue>
+class Simulation {
+ public:
+  using Coords = typename CellGrid<D>::Coords;
+  using Slot = std::uint32_t;
+
+  Simulation(Boundary boundary, ParticleStore<D> particles, SimulationSettings<D> settings, double start_time = 0.0)
+      : boundary_(std::move(boundary)), p_(std::move(particles)), settings_(settings), now_(start_time),
+        start_time_(start_time), window_start_time_(start_time) {
+    const std::size_t n = p_.size();
+    if (n < 2) throw std::invalid_argument("a simulation needs at least 2 particles");
+    if (settings_.min_cell_side < settings_.diameter)
+      throw std::invalid_argument("cell side must be ≥ the particle diameter");
+    grid_ = CellGrid<D>(boundary_.box(), settings_.min_cell_side, n);
+    boundary_.attach_grid(grid_);
+    has_force_ = settings_.acceleration.squaredNorm() > 0.0;
+    kind_.assign(n, EventKind::none);
+    partner_.assign(n, 0);
+    partner_counter_.assign(n, 0);
+    aux_.assign(n, 0);
+    for (std::size_t i = 0; i < n; ++i) {
+      p_.local_time[i] = now_;
+      p_.cell[i] = grid_.linear(grid_.coords_of(p_.position[i]));
+      grid_.insert(static_cast<std::int32_t>(i), p_.cell[i]);
+    }
+    system_slot_ = static_cast<Slot>(n);
+    queue_.reset(n + 1, initial_event_spacing());
+    for (std::size_t i = 0; i < n; ++i) predict(static_cast<Slot>(i));
+    collapse_window_ = std::max<std::uint64_t>(10000, 20 * n);
+  }
+
+  /// Subscribes o and starts it on the current (synchronised) state.
+  void add_observer(Observer<D>& o) {
+    synchronize();
+    o.on_start(view());
+    if (o.wants_collisions()) collision_observers_.push_back(&o);
+    if (o.wants_walls()) wall_observers_.push_back(&o);
+    all_observers_.push_back(&o);
+  }
+
+  /// The hook fires when the binary collision count reaches `count` (0 or ≤ current: never).
+  void set_collision_trigger(std::uint64_t count) { collision_trigger_ = count > collisions_ ? count : 0; }
+  /// The hook fires at simulation time t (never: off).
+  void set_time_trigger(double t) { queue_.update(system_slot_, t < now_ ? now_ : t); }
+
+  /// Runs events until the hook returns false. The hook is called with every particle advanced to
+  /// the current time whenever a trigger fires.
+  template <class Hook>
+  void run(Hook&& hook) {
+    for (;;) {
+      const Slot s = queue_.top();
+      const double t = queue_.top_time();
+      if (t == never) throw InelasticCollapse("no event is left in the queue: every particle is at rest");
+      if (settings_.check_event_order && t < now_)
+        throw EventOrderViolation("event at t = " + std::to_string(t) + " after t = " + std::to_string(now_));
+      now_ = t;
+      ++events_;
+      if (s == system_slot_) {
+        queue_.update(s, never);
+        synchronize();
+        if (!hook(*this)) return;
+        continue;
+      }
+      process(s);
+      if (collision_trigger_ != 0 && collisions_ >= collision_trigger_) {
+        collision_trigger_ = 0;
+        synchronize();
+        if (!hook(*this)) return;
+      }
+      if (events_ - window_start_events_ >= collapse_window_) check_collapse();
+    }
+  }
+
+  /// Advances every particle to the current time (does not change any trajectory).
+  void synchronize() {
+    for (std::size_t i = 0; i < p_.size(); ++i) advance(static_cast<Slot>(i));
+  }
+
+  void notify_start() {
+    synchronize();
+    const SystemView<D> v = view();
+    for (Observer<D>* o : all_observers_) o->on_start(v);
+  }
+
+  SystemView<D> view() const { return {now_, collisions_, p_, boundary_.box(), settings_.rule.mass}; }
+  const ParticleStore<D>& particles() const { return p_; }
+  Boundary& boundary() { return boundary_; }
+  const Boundary& boundary() const { return boundary_; }
+  const CellGrid<D>& grid() const { return grid_; }
+  const SimulationSettings<D>& settings() const { return settings_; }
+  double time() const { return now_; }
+  /// σ(t): the particle diameter, constant except during Lubachevsky–Stillinger preparation.
+  double contact_distance() const {
+    return settings_.diameter + settings_.diameter_growth_rate * (now_ - start_time_);
+  }
+  std::uint64_t collisions() const { return collisions_; }
+  std::uint64_t events() const { return events_; }
+  std::uint64_t elastic_by_tc() const { return elastic_by_tc_; }
+  /// Total kinetic energy lost in collisions since the start (m = 1 units of energy).
+  double energy_dissipated() const { return energy_dissipated_; }
+
+ private:
+  double initial_event_spacing() const {
+    double v2 = 0.0;
+    for (const auto& v : p_.velocity) v2 += v.squaredNorm();
+    const double speed = std::sqrt(std::max(v2 / static_cast<double>(p_.size()), 1e-300));
+    // about one event per particle per cell transit time
+    return settings_.min_cell_side / speed / static_cast<double>(p_.size());
+  }
+
+  void advance(Slot i) {
+    const double dt = now_ - p_.local_time[i];
+    if (dt == 0.0) return;
+    if (has_force_) {
+      p_.position[i] += p_.velocity[i] * dt + (0.5 * dt * dt) * settings_.acceleration;
+      p_.velocity[i] += settings_.acceleration * dt;
+    } else {
+      p_.position[i] += p_.velocity[i] * dt;
+    }
+    p_.local_time[i] = now_;
+  }
+
+  /// Position and velocity of j extrapolated to now, without touching j's stored state.
+  void extrapolate(Slot j, Vec<D>& x, Vec<D>& v) const {
+    const double dt = now_ - p_.local_time[j];
+    if (has_force_) {
+      x = p_.position[j] + p_.velocity[j] * dt + (0.5 * dt * dt) * settings_.acceleration;
+      v = p_.velocity[j] + settings_.acceleration * dt;
+    } else {
+      x = p_.position[j] + p_.velocity[j] * dt;
+      v = p_.velocity[j];
+    }
+  }
+
+  /// Finds i's earliest event from now (i must be advanced to now) and schedules it.
+  void predict(Slot i) {
+    const Vec<D>& xi = p_.position[i];
+    const Vec<D>& vi = p_.velocity[i];
+    const Coords c = grid_.coords(p_.cell[i]);
+    double best = never;
+    EventKind kind = EventKind::none;
+    std::uint32_t aux = 0;
+    for (int k = 0; k < D; ++k) {
+      const ExitPrediction e =
+          interval_exit(xi[k], vi[k], settings_.acceleration[k], grid_.lower(k, c[k]), grid_.upper(k, c[k]));
+      if (e.delay < best) {
+        best = e.delay;
+        kind = EventKind::cell_crossing;
+        aux = static_cast<std::uint32_t>(2 * k + (e.direction > 0 ? 1 : 0));
+      }
+    }
+    const ExitPrediction w = boundary_.wall_delay(xi, vi, settings_.acceleration);
+    if (w.delay < best) {
+      best = w.delay;
+      kind = EventKind::wall;
+      aux = w.direction > 0 ? 1 : 0;
+    }
+    const double rescan = boundary_.rescan_delay(c, now_);
+    if (rescan < best) {
+      best = rescan;
+      kind = EventKind::rescan;
+    }
+    Slot partner = 0;
+    Vec<D> xj, vj, r, v;
+    const double sigma = contact_distance();
+    const double growth = settings_.diameter_growth_rate;
+    boundary_.for_each_neighbour_cell(grid_, c, now_, [&](std::int32_t cell) {
+      for (std::int32_t j = grid_.first(cell); j != CellGrid<D>::none; j = grid_.next(j)) {
+        if (static_cast<Slot>(j) == i) continue;
+        extrapolate(static_cast<Slot>(j), xj, vj);
+        boundary_.pair(xi, vi, xj, vj, now_, r, v);
+        const double s = growth == 0.0 ? pair_contact_delay<D>(r, v, sigma) : growing_contact_delay<D>(r, v, sigma, growth);
+        if (s < best) {
+          best = s;
+          kind = EventKind::collision;
+          partner = static_cast<Slot>(j);
+        }
+      }
+    });
+    kind_[i] = kind;
+    aux_[i] = aux;
+    if (kind == EventKind::collision) {
+      partner_[i] = partner;
+      partner_counter_[i] = p_.counter[partner];
+    }
+    queue_.update(i, kind == EventKind::none ? never : now_ + best);
+  }
+
+  void process(Slot i) {
+    switch (kind_[i]) {
+      case EventKind::collision: {
+        const Slot j = partner_[i];
+        advance(i);
+        if (p_.counter[j] != partner_counter_[i]) {  // stale: the partner changed course since
+          predict(i);
+          return;
+        }
+        collide(i, j);
+        return;
+      }
+      case EventKind::cell_crossing: {
+        advance(i);
+        Coords c = grid_.coords(p_.cell[i]);
+        grid_.remove(static_cast<std::int32_t>(i), p_.cell[i]);
+        boundary_.cross_face(grid_, c, static_cast<int>(aux_[i] / 2), (aux_[i] % 2) ? +1 : -1, p_.position[i],
+                             p_.velocity[i], now_);
+        p_.cell[i] = grid_.linear(c);
+        grid_.insert(static_cast<std::int32_t>(i), p_.cell[i]);
+        predict(i);
+        return;
+      }
+      case EventKind::wall: {
+        advance(i);
+        WallRecord<D> rec{now_, i, static_cast<int>(aux_[i]), p_.position[i], p_.velocity[i], p_.velocity[i]};
+        boundary_.wall_collide(aux_[i] ? +1 : -1, p_.velocity[i]);
+        rec.velocity_after = p_.velocity[i];
+        ++p_.counter[i];
+        ++wall_hits_;
+        for (Observer<D>* o : wall_observers_) o->on_wall(rec);
+        predict(i);
+        return;
+      }
+      case EventKind::rescan:
+        advance(i);
+        predict(i);
+        return;
+      case EventKind::none:
+        queue_.update(i, never);
+        return;
+    }
+  }
+
+  void collide(Slot i, Slot j) {
+    advance(j);
+    CollisionRecord<D> rec;
+    Vec<D> v;
+    boundary_.pair(p_.position[i], p_.velocity[i], p_.position[j], p_.velocity[j], now_, rec.separation, v);
+    const CollisionRule& rule = settings_.rule;
+    const double e = rule.effective_restitution(now_, p_.last_collision[i], p_.last_collision[j]);
+    const CollisionOutcome<D> out =
+        resolve_collision<D>(rec.separation, v, e, rule.mass, settings_.diameter_growth_rate);
+    rec.time = now_;
+    rec.i = i;
+    rec.j = j;
+    rec.position_i = p_.position[i];
+    rec.position_j = p_.position[j];
+    rec.velocity_i = p_.velocity[i];
+    rec.velocity_j = p_.velocity[j];
+    rec.impulse_i = out.impulse_on_i;
+    rec.energy_change = out.energy_change;
+    rec.made_elastic = e != rule.restitution;
+    p_.velocity[i] += out.impulse_on_i / rule.mass;
+    p_.velocity[j] -= out.impulse_on_i / rule.mass;
+    ++p_.counter[i];
+    ++p_.counter[j];
+    p_.last_collision[i] = now_;
+    p_.last_collision[j] = now_;
+    ++collisions_;
+    if (rec.made_elastic) ++elastic_by_tc_;
+    energy_dissipated_ -= out.energy_change;
+    for (Observer<D>* o : collision_observers_) o->on_collision(rec);
+    predict(i);
+    predict(j);
+  }
+
+  /// Declares inelastic collapse when the collision rate per particle, in units of the thermal
+  /// rate √(T/m)/σ, exceeds the limit over a window of events.
+  void check_collapse() {
+    const double dt = now_ - window_start_time_;
+    const double per_particle = 2.0 * static_cast<double>(collisions_ - window_start_collisions_) /
+                                static_cast<double>(p_.size());
+    double c2 = 0.0;
+    for (std::size_t i = 0; i < p_.size(); ++i)
+      c2 += (p_.velocity[i] - boundary_.streaming_velocity(p_.position[i])).squaredNorm();
+    const double thermal_rate = std::sqrt(c2 / (D * static_cast<double>(p_.size()))) / settings_.diameter;
+    const bool frozen = dt <= 0.0 && per_particle > 0.0;
+    if (frozen || (thermal_rate > 0.0 && per_particle / (dt * thermal_rate) > settings_.collapse_rate_limit)) {
+      throw InelasticCollapse(
+          "inelastic collapse: " + std::to_string(per_particle) + " collisions per particle in " +
+          std::to_string(dt) + " time units at t = " + std::to_string(now_) +
+          " (the collision rate diverges). Switch on the TC model with collision.tc_time > 0, e.g. "
+          "collision.tc_time = 1e-4 times the mean free time, or raise system.restitution.");
+    }
+    window_start_time_ = now_;
+    window_start_collisions_ = collisions_;
+    window_start_events_ = events_;
+  }
+
+  Boundary boundary_;
+  ParticleStore<D> p_;
+  SimulationSettings<D> settings_;
+  CellGrid<D> grid_;
+  Queue queue_;
+  bool has_force_ = false;
+  double now_ = 0.0;
+  double start_time_ = 0.0;
+  Slot system_slot_ = 0;
+  std::vector<EventKind> kind_;
+  std::vector<Slot> partner_;
+  std::vector<std::uint32_t> partner_counter_;
+  std::vector<std::uint32_t> aux_;
+  std::vector<Observer<D>*> collision_observers_, wall_observers_, all_observers_;
+  std::uint64_t collisions_ = 0, events_ = 0, elastic_by_tc_ = 0, wall_hits_ = 0;
+  std::uint64_t collision_trigger_ = 0;
+  double energy_dissipated_ = 0.0;
+  std::uint64_t collapse_window_ = 10000, window_start_events_ = 0, window_start_collisions_ = 0;
+  double window_start_time_ = 0.0;
+};
+
+}  // namespace grainflow

@@ -1,0 +1,56 @@
+#pragma once
+// What a particle snapshot shows: a Frame, one scalar per particle and how to colour it, the
+// camera and the annotations. Plain data; rendering lives in particle_renderer.h.
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "engine/frame.h"
+#include "render/colormap.h"
+#include "render/gl_backend.h"
+
+namespace grainflow::render {
+
+/// Camera directions for 3D frames (2D frames are always seen from +z, looking down).
+enum class CameraPreset {
+  iso,    ///< perspective from the (+x, −y, +z) side, z up
+  front,  ///< orthographic along +y (sees the x–z plane), z up
+  top,    ///< orthographic along −z (sees the x–y plane), y up
+};
+
+/// How 3D spheres are drawn; both are impostors (one point per particle, shaded per fragment),
+/// never glyph meshes, so 10^5 particles stay interactive on llvmpipe.
+enum class SphereImpostor {
+  sphere_mapper,   ///< vtkOpenGLSphereMapper: true lit spheres with correct depth (default)
+  point_gaussian,  ///< vtkPointGaussianMapper with a sphere splat shader: about twice as fast
+};
+
+struct ParticleScene {
+  const Frame* frame = nullptr;   ///< not owned; must outlive the render call
+  std::vector<double> scalars;    ///< one value per particle (density, cluster id, speed, energy, ...)
+  std::string scalar_name;        ///< colour-bar title, UTF-8 (e.g. "local density φ")
+  ColorMap color_map = ColorMap::sequential;
+  std::optional<double> scalar_min;  ///< sequential range; default: the data range
+  std::optional<double> scalar_max;
+  std::string title;              ///< shown above the particles
+  CameraPreset camera = CameraPreset::iso;
+  SphereImpostor impostor = SphereImpostor::sphere_mapper;
+  bool show_box = true;           ///< the simulation box outline
+  bool show_color_bar = true;     ///< sequential maps only
+  std::string font_file;          ///< empty: DejaVu Sans
+  int font_size = 12;             ///< title, points
+};
+
+struct SnapshotOutput {
+  std::string png_path;
+  int width = 1600;
+  int height = 1200;
+  int dpi = 144;
+  GlBackend backend = GlBackend::osmesa;
+};
+
+/// Throws std::invalid_argument for a missing or empty frame, a bad dimension, or a scalar
+/// array whose length differs from the particle count.
+void validate(const ParticleScene& scene);
+
+}  // namespace grainflow::render

@@ -1,0 +1,23 @@
+# Catch2 v2 (Debian 12 ships 2.13). One shared main; each area adds executables with
+# grainflow_add_tests(NAME LABEL SOURCES...), and every TEST_CASE becomes a ctest test with that label.
+# Labels: unit (fast, pure), physics (validation against reference/physics.md, CI subset),
+# physics_long (long validation, not in CI), render (needs an off-screen GL context).
+find_package(Catch2 2 REQUIRED)
+include(Catch)
+
+add_library(grainflow_catch_main OBJECT catch_main.cpp)
+target_link_libraries(grainflow_catch_main PUBLIC Catch2::Catch2 grainflow_options)
+
+function(grainflow_add_tests name label)
+  add_executable(${name} ${ARGN} $<TARGET_OBJECTS:grainflow_catch_main>)
+  target_link_libraries(${name} PRIVATE Catch2::Catch2 grainflow_options)
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
+  catch_discover_tests(${name} PROPERTIES LABELS ${label}
+    WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+endfunction()
+
+foreach(area engine analysis render apps reproduce)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
+    add_subdirectory(${area})
+  endif()
+endforeach()

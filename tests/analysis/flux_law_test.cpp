@@ -1,0 +1,118 @@
+// Flux-law fits on synthetic strip profiles generated from known k and μ.
+#include "analysis/flux_law.h"
+
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <random>
+
+#include "analysis/kinetic_theory.h"
+
+using namespace grainflow::analysis;
+
+namespace {
+constexpr double conductivity = 2.5;    // k
+constexpr double diffusive = 5.0;       // μ (large enough that μ∇n is comparable to k∇T)
+constexpr int strips = 40;              // 1σ strips between walls at 0 and 40σ
+constexpr double wall = 40.0;
+constexpr double flux_noise = 1e-3;     // σ_q, ≈ 2% of the typical |q| below
+constexpr double profile_noise = 1e-5;  // σ of T and n per strip: gradients 100× better resolved than q
+
+/// Profiles T(x), n(x) and q = −kT' − μn' (+ noise), gradients by central differences.
+FluxLawData make_data(double (*temperature)(double), double (*density)(double), std::uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  std::normal_distribution<double> g(0.0, 1.0);
+  Profile t, n;
+  for (int i = 0; i < strips; ++i) {
+    const double x = i + 0.5;
+    t.position.push_back(x);
+    n.position.push_back(x);
+    t.value.push_back(temperature(x) + profile_noise * g(rng));
+    n.value.push_back(density(x) + profile_noise * g(rng));
+    t.standard_error.push_back(profile_noise);
+    n.standard_error.push_back(profile_noise);
+  }
+  FluxLawData d;
+  d.temperature_gradient = central_gradient(t);
+  d.density_gradient = central_gradient(n);
+  d.heat_flux.position = t.position;
+  for (int i = 0; i < strips; ++i) {
+    const double q = -conductivity * d.temperature_gradient.value[i] - diffusive * d.density_gradient.value[i];
+    d.heat_flux.value.push_back(q + flux_noise * g(rng));
+    d.heat_flux.standard_error.push_back(flux_noise);
+  }
+  d.bulk = knudsen_bulk_mask(t.position, local_mean_free_path(3, n.value), 0.0, wall);
+  return d;
+}
+
+// Force-driven case: T has its minimum at x = 15, n its maximum at x = 25 (separated zeros).
+double forced_temperature(double x) { return 1.5 + 0.0005 * (x - 15.0) * (x - 15.0); }
+double forced_density(double x) { return 0.2 - 0.0002 * (x - 25.0) * (x - 25.0); }
+// No force: uniform p = nT (ideal-gas form), T_h/T_c = 1.2 → ∇n = −(p/T²)∇T nearly ∝ ∇T.
+double linear_temperature(double x) { return 1.0 + 0.2 * x / wall; }
+double isobaric_density(double x) { return 0.2 / linear_temperature(x); }
+}  // namespace
+
+TEST_CASE("two-coefficient fit recovers k and mu from force-driven profiles", "[flux_law]") {
+  const FluxLawData d = make_data(forced_temperature, forced_density, 1);
+  // ends are masked: φ(0.2) ≈ 0.1 → 2.5λ ≈ 2.2σ, and one-sided end gradients are not exact
+  CHECK_FALSE(d.bulk.front());
+  CHECK_FALSE(d.bulk.back());
+  const FluxLawComparison c = compare_flux_laws(d);
+  const TwoCoefficientFit& two = c.two_coefficient;
+  CHECK_FALSE(two.ill_conditioned);
+  CHECK(two.condition_number < default_collinearity_threshold);
+  // Recovered within 4 standard errors (errors from σ_q; gradient noise is 100× smaller).
+  CHECK(std::abs(two.conductivity - conductivity) < 4.0 * two.conductivity_error);
+  CHECK(std::abs(two.diffusive_heat - diffusive) < 4.0 * two.diffusive_heat_error);
+  // and the errors are small enough that this is a real test (a few % of the values)
+  CHECK(two.conductivity_error < 0.05 * conductivity);
+  CHECK(two.diffusive_heat_error < 0.1 * diffusive);
+  // Fourier's law alone is strongly disfavoured
+  CHECK(c.akaike_difference < -10.0);
+  CHECK(std::abs(c.fourier.conductivity - conductivity) > 10.0 * c.fourier.conductivity_error);
+}
+
+TEST_CASE("point extraction: mu at grad T = 0 and k at grad n = 0", "[flux_law]") {
+  const FluxLawData d = make_data(forced_temperature, forced_density, 2);
+  const auto mu = diffusive_heat_at_zero_temperature_gradient(d);
+  REQUIRE(mu.has_value());
+  CHECK(mu->position == Approx(15.0).margin(4.0 * mu->position_error + 1e-9));
+  CHECK(std::abs(mu->value - diffusive) < 4.0 * mu->standard_error);
+  const auto k = conductivity_at_zero_density_gradient(d);
+  REQUIRE(k.has_value());
+  CHECK(k->position == Approx(25.0).margin(4.0 * k->position_error + 1e-9));
+  CHECK(std::abs(k->value - conductivity) < 4.0 * k->standard_error);
+  // a point estimate uses one flux value, so it is much less precise than the fit, but not useless
+  CHECK(mu->standard_error < 0.5 * diffusive);
+}
+
+TEST_CASE("no-force profiles: the two-coefficient fit reports ill-conditioning", "[flux_law]") {
+  const FluxLawData d = make_data(linear_temperature, isobaric_density, 3);
+  const TwoCoefficientFit two = fit_two_coefficient_law(d);
+  CHECK(two.ill_conditioned);
+  CHECK(two.condition_number > default_collinearity_threshold);
+  CHECK(std::abs(two.correlation) > 0.98);
+  // Fourier's law with the effective k_eff = k − μ p/T² averaged is adequate: extra term not needed
+  const FourierFit one = fit_fourier_law(d);
+  CHECK(one.conductivity > 0.0);
+  // ∇T never vanishes: no point extraction possible
+  CHECK_FALSE(diffusive_heat_at_zero_temperature_gradient(d).has_value());
+
+  // exactly proportional gradients: singular design
+  FluxLawData exact = d;
+  for (std::size_t i = 0; i < exact.density_gradient.value.size(); ++i) {
+    exact.density_gradient.value[i] = -0.3 * exact.temperature_gradient.value[i];
+  }
+  const TwoCoefficientFit singular = fit_two_coefficient_law(exact);
+  CHECK(singular.ill_conditioned);
+  CHECK(std::isinf(singular.condition_number));
+}
+
+TEST_CASE("flux-law input checks", "[flux_law]") {
+  FluxLawData d = make_data(forced_temperature, forced_density, 4);
+  d.bulk.assign(d.bulk.size(), false);
+  CHECK_THROWS_WITH(fit_fourier_law(d), Catch::Contains("bulk strips"));
+  d = make_data(forced_temperature, forced_density, 4);
+  d.density_gradient.value.pop_back();
+  CHECK_THROWS_AS(fit_two_coefficient_law(d), std::invalid_argument);
+}
