@@ -1,9 +1,13 @@
-# The grainflow command line: one binary, subcommands.
+# The grainflow command line: one binary, subcommands (one file each).
 add_executable(grainflow
   grainflow.cpp
   command_run.cpp
+  command_analyze.cpp
+  command_onset.cpp
+  command_render.cpp
 )
-target_link_libraries(grainflow PRIVATE grainflow_engine)
-if(TARGET grainflow_analysis)
-  target_link_libraries(grainflow PRIVATE grainflow_analysis)
+target_link_libraries(grainflow PRIVATE grainflow_engine grainflow_analysis)
+if(TARGET grainflow_render)
+  target_link_libraries(grainflow PRIVATE grainflow_render)
+  target_compile_definitions(grainflow PRIVATE GRAINFLOW_HAVE_RENDER=1)
 endif()

@@ -13,6 +13,9 @@ inline constexpr int exit_bad_input = 2;
 inline constexpr int exit_stopped_early = 3;
 
 int command_run(const std::vector<std::string>& args);
+int command_analyze(const std::vector<std::string>& args);
+int command_onset(const std::vector<std::string>& args);
+int command_render(const std::vector<std::string>& args);
 
 /// Prints "grainflow: <message>" on stderr.
 void report_error(const std::string& message);

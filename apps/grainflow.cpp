@@ -17,6 +17,9 @@ struct Subcommand {
 const std::map<std::string, Subcommand>& subcommands() {
   static const std::map<std::string, Subcommand> table = {
       {"run", {grainflow::cli::command_run, "run a simulation from CONFIG.ini (--set key=value, -o run.h5)"}},
+      {"analyze", {grainflow::cli::command_analyze, "analyse a run file: haff, clusters, fields, stress, profiles"}},
+      {"onset", {grainflow::cli::command_onset, "cluster-onset diagnostic over system sizes and seeds"}},
+      {"render", {grainflow::cli::command_render, "render particle snapshots of a run file (PNG, VTK XML)"}},
   };
   return table;
 }

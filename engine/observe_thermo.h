@@ -10,7 +10,11 @@ template <int D>
 struct ThermoSample {
   double temperature = 0.0;     ///< T = m⟨c²⟩/D (energy units; k_B = 1)
   double kinetic_energy = 0.0;  ///< K = ½ m Σ c² (peculiar)
-  double kurtosis = 0.0;        ///< a2 = D⟨c⁴⟩/((D+2)⟨c²⟩²) − 1 (first Sonine coefficient)
+  /// First Sonine coefficient a2 = D⟨c⁴⟩/((D+2)⟨c²⟩²) − 1, corrected for the finite sample: for a
+  /// Maxwellian with zero total momentum the plain estimator averages −2/(M+2), M = D(N−1) degrees
+  /// of freedom (Dirichlet moments of χ² variables), i.e. −0.006 at N = 108 in 3D, as large as the
+  /// a2 being measured; the estimator below, (1 + raw)(M+2)/M − 1, has no such bias.
+  double kurtosis = 0.0;
   Vec<D> mean_velocity = Vec<D>::Zero();  ///< ⟨c⟩
 };
 
@@ -31,7 +35,8 @@ ThermoSample<D> measure_thermo(const SystemView<D>& s, const Kinematics<D>& kin)
   out.kinetic_energy = 0.5 * s.mass * c2;
   out.temperature = temperature_from_kinetic_energy<D>(out.kinetic_energy, nn);
   const double m2 = c2 / nn, m4 = c4 / nn;
-  out.kurtosis = m2 > 0.0 ? D * m4 / ((D + 2.0) * m2 * m2) - 1.0 : 0.0;
+  const double dof = D * (nn - 1.0);
+  out.kurtosis = m2 > 0.0 ? (D * m4 / ((D + 2.0) * m2 * m2)) * (dof + 2.0) / dof - 1.0 : 0.0;
   return out;
 }
 

@@ -9,6 +9,7 @@
 // neighbours, so for every pair that will collide at least one of the two holds an event no later
 // than that collision.
 #include <cmath>
+#include <cstdio>
 #include <cstdint>
 #include <stdexcept>
 #include <string>
@@ -328,11 +329,14 @@ class Simulation {
     const double thermal_rate = std::sqrt(c2 / (D * static_cast<double>(p_.size()))) / settings_.diameter;
     const bool frozen = dt <= 0.0 && per_particle > 0.0;
     if (frozen || (thermal_rate > 0.0 && per_particle / (dt * thermal_rate) > settings_.collapse_rate_limit)) {
-      throw InelasticCollapse(
-          "inelastic collapse: " + std::to_string(per_particle) + " collisions per particle in " +
-          std::to_string(dt) + " time units at t = " + std::to_string(now_) +
-          " (the collision rate diverges). Switch on the TC model with collision.tc_time > 0, e.g. "
-          "collision.tc_time = 1e-4 times the mean free time, or raise system.restitution.");
+      char text[400];
+      std::snprintf(text, sizeof text,
+                    "inelastic collapse: %.3g collisions per particle in %.3g time units at t = %.6g, %.3g times the "
+                    "thermal collision rate (the collision rate diverges). Switch on the TC model: "
+                    "collision.tc_time > 0, e.g. 1e-4 of the mean free time (≈ %.2g here), or raise system.restitution.",
+                    per_particle, dt, now_, dt > 0.0 ? per_particle / (dt * thermal_rate) : INFINITY,
+                    thermal_rate > 0.0 ? 1e-4 / (10.0 * thermal_rate) : 0.0);
+      throw InelasticCollapse(text);
     }
     window_start_time_ = now_;
     window_start_collisions_ = collisions_;

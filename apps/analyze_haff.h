@@ -1,0 +1,73 @@
+#pragma once
+// Haff-law analysis of a cooling run (physics.md §2): the fitted early-window slope of ln T against
+// τ (collisions per particle) beside the kinetic-theory slope, the detected departure (onset of the
+// instability), and the cooling rate ζ = −d ln T/dt measured only up to that onset.
+// Shared by `grainflow analyze haff` and `grainflow onset`.
+#include <cstddef>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "analysis/haff.h"
+#include "apps/analyze_output.h"
+#include "engine/run_file_reader.h"
+
+namespace grainflow::cli {
+
+/// Default fit window in τ: from 10 collisions per particle (after the Maxwellian start has relaxed
+/// to the HCS velocity distribution, a2 settles within a few collisions) to 150 (before the
+/// instability of boxes near L_c,vortex has grown, physics.md §3.2). Clipped to the data.
+inline constexpr double default_fit_min = 10.0;
+inline constexpr double default_fit_max = 150.0;
+
+struct HaffOptions {
+  double fit_min = default_fit_min;  ///< τ_min of the fit window
+  double fit_max = default_fit_max;  ///< τ_max of the fit window (clipped to the last sample)
+  analysis::HaffOnsetOptions onset;  ///< threshold δ on ln T − fit and persistence span
+};
+
+/// The cooling series of a run and what the Haff analysis makes of it.
+struct HaffAnalysis {
+  int dimension = 3;
+  double restitution = 1.0;       ///< e
+  double packing_fraction = 0.0;  ///< φ
+  std::vector<double> tau;          ///< collisions per particle of each sample
+  std::vector<double> time;         ///< t, σ√(m/T_ref)
+  std::vector<double> temperature;  ///< T, T_ref
+  std::vector<double> sonine;       ///< measured a2 per sample (NaN if the run has none)
+  std::size_t dropped_samples = 0;  ///< samples removed (τ not increasing or T ≤ 0)
+
+  double slope_theory = 0.0;             ///< haff_slope(d, e) with the Sonine correction
+  double slope_theory_maxwellian = 0.0;  ///< −(1 − e²)/d
+  double sonine_theory = 0.0;            ///< van Noije–Ernst a2
+  analysis::HaffFit fit;                 ///< fitted on [fit.window_begin, fit.window_end]
+  double relative_deviation = 0.0;       ///< (s_fit − s_theory)/|s_theory|; NaN for e = 1
+  std::optional<analysis::HaffOnset> onset;
+  double onset_time = 0.0;               ///< t at τ_on (if onset)
+  double onset_threshold = 0.0;          ///< δ used
+  double onset_persistence = 0.0;        ///< persistence span used
+
+  /// Measured ζ = −d ln T/dt (central differences), per sample up to the onset; NaN after it.
+  std::vector<double> cooling_rate;
+  std::vector<double> cooling_rate_enskog;  ///< kinetic-theory ζ0(T) with a2, per sample
+  double cooling_ratio_mean = 0.0;          ///< mean of ζ/ζ_Enskog over τ ∈ [fit_min, τ_on)
+  double cooling_ratio_error = 0.0;         ///< block-average standard error of that mean
+  std::size_t cooling_ratio_samples = 0;
+  double sonine_measured = 0.0;             ///< mean measured a2 over the same samples (NaN if none)
+};
+
+/// Analyses a cooling series. Throws std::invalid_argument if fewer than 3 samples fall in the fit
+/// window or the series is unusable.
+HaffAnalysis analyze_haff_series(int dimension, double restitution, double packing_fraction,
+                                 std::vector<double> tau, std::vector<double> time, std::vector<double> temperature,
+                                 std::vector<double> sonine, const HaffOptions& options);
+
+/// Reads the series of a run file (observables collisions_per_particle, temperature,
+/// velocity_kurtosis) and analyses it. Throws RunFileError for missing observables.
+HaffAnalysis analyze_haff(const RunFileReader& run, const HaffOptions& options);
+
+/// The per-sample table (haff.csv) and the summary (haff_summary.csv) of an analysis.
+Table haff_table(const HaffAnalysis& a);
+Summary haff_summary(const HaffAnalysis& a);
+
+}  // namespace grainflow::cli

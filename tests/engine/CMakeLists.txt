@@ -1,0 +1,17 @@
+grainflow_add_tests(grainflow_engine_tests unit
+  predict_test.cpp
+  event_queue_test.cpp
+  simulation_equivalence_test.cpp
+  initial_state_test.cpp
+  config_test.cpp
+  run_file_test.cpp
+)
+target_link_libraries(grainflow_engine_tests PRIVATE grainflow_engine grainflow_analysis)
+
+# Validation against ../shared/reference/physics.md (CI subset: label physics).
+grainflow_add_tests(grainflow_engine_physics_tests physics
+  equilibrium_physics_test.cpp
+  hcs_physics_test.cpp
+  collapse_physics_test.cpp
+)
+target_link_libraries(grainflow_engine_physics_tests PRIVATE grainflow_engine grainflow_analysis)

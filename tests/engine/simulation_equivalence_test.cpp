@@ -1,0 +1,78 @@
+// Fast implementation against slow references: the calendar queue against the binary heap
+// (bit-identical event sequences) and the cell grid against an all-pairs neighbour scan.
+#include <catch2/catch.hpp>
+
+#include <tuple>
+
+#include "engine/event_queue_heap.h"
+#include "engine/simulation.h"
+#include "tests/engine/system_fixture.h"
+
+using namespace grainflow;
+using grainflow::testing::cubic_box;
+using grainflow::testing::prepared_periodic;
+using grainflow::testing::run_collisions;
+
+namespace {
+
+template <int D>
+struct CollisionLog : Observer<D> {
+  std::vector<std::tuple<std::uint32_t, std::uint32_t, double>> events;
+  bool wants_collisions() const override { return true; }
+  void on_collision(const CollisionRecord<D>& c) override {
+    events.emplace_back(std::min(c.i, c.j), std::max(c.i, c.j), c.time);
+  }
+};
+
+/// Periodic box whose "neighbour cells" are all cells: every pair is tested (O(N) per prediction).
+template <int D>
+struct AllPairsPeriodic : PeriodicBoundary<D> {
+  using PeriodicBoundary<D>::PeriodicBoundary;
+  template <class F>
+  void for_each_neighbour_cell(const CellGrid<D>& grid, const typename CellGrid<D>::Coords&, double, F&& visit) const {
+    for (std::size_t c = 0; c < grid.size(); ++c) visit(static_cast<std::int32_t>(c));
+  }
+};
+
+template <int D, class Boundary, class Queue>
+CollisionLog<D> record(std::size_t n, double phi, double e, std::uint64_t collisions) {
+  const Vec<D> box = cubic_box<D>(n, phi);
+  SimulationSettings<D> settings;
+  settings.rule.restitution = e;
+  settings.check_event_order = true;
+  Simulation<D, Boundary, Queue> sim(Boundary(box), prepared_periodic<D>(n, phi, 21), settings);
+  CollisionLog<D> log;
+  sim.add_observer(log);
+  run_collisions(sim, collisions);
+  return log;
+}
+
+}  // namespace
+
+TEST_CASE("calendar queue and binary heap give identical event sequences", "[unit][equivalence]") {
+  const auto a = record<3, PeriodicBoundary<3>, CalendarQueue>(500, 0.3, 0.85, 100000);
+  const auto b = record<3, PeriodicBoundary<3>, BinaryHeapQueue>(500, 0.3, 0.85, 100000);
+  REQUIRE(a.events.size() == b.events.size());
+  CHECK(a.events == b.events);  // bit-identical: same arithmetic, same (time, slot) order
+  const auto c = record<2, PeriodicBoundary<2>, CalendarQueue>(500, 0.4, 0.9, 50000);
+  const auto d = record<2, PeriodicBoundary<2>, BinaryHeapQueue>(500, 0.4, 0.9, 50000);
+  CHECK(c.events == d.events);
+}
+
+// Trajectories are chaotic, so round-off differences (particles advanced in different steps)
+// grow; over ~4 collisions per particle they stay far below 1e-9, which is the bar here.
+TEST_CASE("cell grid finds the same collisions as an all-pairs scan", "[unit][equivalence]") {
+  auto compare = [](const auto& fast, const auto& slow) {
+    REQUIRE(fast.events.size() == slow.events.size());
+    for (std::size_t k = 0; k < fast.events.size(); ++k) {
+      INFO("collision " << k);
+      REQUIRE(std::get<0>(fast.events[k]) == std::get<0>(slow.events[k]));
+      REQUIRE(std::get<1>(fast.events[k]) == std::get<1>(slow.events[k]));
+      REQUIRE(std::get<2>(fast.events[k]) == Approx(std::get<2>(slow.events[k])).epsilon(1e-9));
+    }
+  };
+  compare(record<3, PeriodicBoundary<3>, CalendarQueue>(300, 0.3, 0.85, 600),
+          record<3, AllPairsPeriodic<3>, CalendarQueue>(300, 0.3, 0.85, 600));
+  compare(record<2, PeriodicBoundary<2>, CalendarQueue>(300, 0.5, 1.0, 600),
+          record<2, AllPairsPeriodic<2>, CalendarQueue>(300, 0.5, 1.0, 600));
+}
