@@ -52,6 +52,12 @@ struct SimulationSettings {
   double diameter_growth_rate = 0.0;
 };
 
+/// Running totals a resumed run must continue from.
+struct SimulationCounters {
+  std::uint64_t collisions = 0, events = 0, elastic_by_tc = 0, wall_hits = 0;
+  double energy_dissipated = 0.0;
+};
+
 template <int D, class Boundary, class Queue = CalendarQueue>
 class Simulation {
  public:
@@ -123,6 +129,39 @@ class Simulation {
       }
       if (events_ - window_start_events_ >= collapse_window_) check_collapse();
     }
+  }
+
+  /// Synchronises every particle and predicts every event afresh from now, exactly as a new
+  /// Simulation built from this state would: a run that rebuilds at a checkpoint and a run resumed
+  /// from that checkpoint then execute bit-identical event sequences.
+  void rebuild() {
+    synchronize();
+    const double pending_time_trigger = queue_.time_of(system_slot_);
+    grid_ = CellGrid<D>(boundary_.box(), settings_.min_cell_side, p_.size());
+    for (std::size_t i = 0; i < p_.size(); ++i) {
+      p_.cell[i] = grid_.linear(grid_.coords_of(p_.position[i]));
+      grid_.insert(static_cast<std::int32_t>(i), p_.cell[i]);
+    }
+    queue_.reset(p_.size() + 1, initial_event_spacing());
+    for (std::size_t i = 0; i < p_.size(); ++i) predict(static_cast<Slot>(i));
+    if (pending_time_trigger != never) queue_.update(system_slot_, pending_time_trigger);
+    window_start_time_ = now_;
+    window_start_collisions_ = collisions_;
+    window_start_events_ = events_;
+  }
+
+  SimulationCounters counters() const {
+    return {collisions_, events_, elastic_by_tc_, wall_hits_, energy_dissipated_};
+  }
+  /// Continues the totals of an earlier run (resume).
+  void restore_counters(const SimulationCounters& c) {
+    collisions_ = c.collisions;
+    events_ = c.events;
+    elastic_by_tc_ = c.elastic_by_tc;
+    wall_hits_ = c.wall_hits;
+    energy_dissipated_ = c.energy_dissipated;
+    window_start_collisions_ = collisions_;
+    window_start_events_ = events_;
   }
 
   /// Advances every particle to the current time (does not change any trajectory).
