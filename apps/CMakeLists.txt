@@ -5,6 +5,11 @@ add_executable(grainflow
   command_analyze.cpp
   command_onset.cpp
   command_render.cpp
+  analyze_output.cpp
+  analyze_haff.cpp
+  analyze_frames.cpp
+  analyze_stress.cpp
+  analyze_profiles.cpp
 )
 target_link_libraries(grainflow PRIVATE grainflow_engine grainflow_analysis)
 if(TARGET grainflow_render)

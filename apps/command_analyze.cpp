@@ -1,11 +1,352 @@
-// grainflow analyze (being written).
+// grainflow analyze {haff,clusters,fields,stress,profiles} RUN.h5 [-o DIR] [options]
+#include <boost/program_options.hpp>
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <limits>
+#include <optional>
+#include <sstream>
+
+#include "apps/analyze_frames.h"
+#include "apps/analyze_haff.h"
+#include "apps/analyze_output.h"
+#include "apps/analyze_profiles.h"
+#include "apps/analyze_stress.h"
 #include "apps/commands.h"
+#include "engine/run_file_reader.h"
+
+namespace po = boost::program_options;
 
 namespace grainflow::cli {
+namespace {
 
-int command_analyze(const std::vector<std::string>& /*args*/) {
-  report_error("analyze: not available in this build yet");
-  return exit_failure;
+const char* const analyses_help = R"(analyses (each writes CSV tables into DIR and the same tables into DIR/results.h5,
+group /results/<analysis>, replacing an earlier group of that name; the run file is never modified):
+
+  haff       Haff-law fit and onset of the instability (cooling runs; physics.md §2-§3).
+             haff.csv: tau [collisions per particle], t, T, T_haff_tau (T(0) exp(s_theory tau),
+             s_theory = kinetic_theory haff_slope with the Sonine a2), T_haff_t (T(0)/(1+t/t0)^2),
+             T_fit, deviation (ln T - fit), relative_deviation (T/T_fit - 1), in_fit_window,
+             zeta (measured -dlnT/dt, only up to the onset), zeta_enskog, a2.
+             haff_summary.csv: theory and fitted slope, relative deviation, fit window, onset
+             tau with bracket [tau(delta/2), tau(2 delta)], break point and noise uncertainty,
+             mean zeta/zeta_Enskog up to the onset.
+  clusters   per snapshot: density field, clusters, vortex modes (physics.md §3.3).
+             clusters.csv (one row per frame): frame, t, tau, T, cells, cell_side, density_mean,
+             density_std, density_max, solid_fraction_max, inhomogeneity_index (Var N_c/Var_hom),
+             inhomogeneity_index_bulk, count_threshold, cluster_count, largest_cluster_fraction,
+             clustered_fraction, transverse_energy_mean/max (1 = noise), structure_factor_mean/max
+             (S at k = 2 pi/L), flow_energy_fraction, flow_energy_noise.
+             cluster_sizes.csv: frame, tau, rank, cells, particles, particle_fraction.
+  fields     the same per-frame table as fields.csv, and modes.csv per frame and axis: frame, tau,
+             axis, k, structure_factor, transverse_squared_amplitude, transverse_relative_energy.
+  stress     stress.csv per sample interval: tau, t, T, P_xx, P_yy(, P_zz), P_xy(, P_xz, P_yz), p,
+             p_reduced = p/(nT); shear runs add S_star = -P_xy/(rho_p sigma^2 gdot^2),
+             T_star = T/(m sigma^2 gdot^2), p_star = p/(rho_p sigma^2 gdot^2), rho_p = 6/pi (3D),
+             4/pi (2D). stress_summary.csv: end of the transient (MSER-5 on P_xy for shear, on
+             p/(nT) for cooling, on p for conduction), block averages and errors of every column,
+             and the GD99 and Lun steady-shear predictions (3D shear) or Enskog p/(nT) (cooling).
+  profiles   conduction runs: profiles.csv (strip, x, time average and error of every element of
+             /observables/strips, bulk mask outside the Knudsen layers) and profiles_summary.csv
+             (wall heat fluxes). Run files without /observables/strips are reported as such.)";
+
+struct Parsed {
+  std::string analysis, run_path, output;
+  HaffOptions haff;
+  FrameDiagnosticsOptions frames;
+  double vortex_threshold = default_vortex_threshold;
+  std::size_t blocks = 10;
+};
+
+std::string default_output_directory(const std::string& run_path) {
+  const std::filesystem::path p(run_path);
+  return (p.parent_path() / (p.stem().string() + "_analysis")).string();
+}
+
+void print_lines(const std::vector<std::string>& notes) {
+  for (const auto& n : notes) std::printf("  note: %s\n", n.c_str());
+}
+
+/// Output files of one analysis: CSVs, summary CSV and results.h5.
+void write_outputs(const Parsed& p, const std::vector<const Table*>& tables, const Summary& summary,
+                   const std::string& summary_stem) {
+  prepare_output_directory(p.output);
+  std::vector<std::string> written;
+  for (const Table* t : tables) written.push_back(write_csv(*t, p.output));
+  written.push_back(write_summary_csv(summary, p.output, summary_stem));
+  const std::string h5 = (std::filesystem::path(p.output) / "results.h5").string();
+  write_results_hdf5(h5, p.analysis, tables, summary,
+                     {{"run_file", p.run_path}, {"analysis", p.analysis}, {"grainflow_version", GRAINFLOW_VERSION}});
+  written.push_back(h5 + " (group /results/" + p.analysis + ")");
+  std::printf("wrote:");
+  for (const auto& w : written) std::printf(" %s", w.c_str());
+  std::printf("\n");
+}
+
+int run_haff(const Parsed& p, const RunFileReader& run) {
+  const HaffAnalysis a = analyze_haff(run, p.haff);
+  const Table table = haff_table(a);
+  const Summary summary = haff_summary(a);
+  write_outputs(p, {&table}, summary, "haff_summary");
+  std::printf("Haff analysis of %s (%s, D = %d, N = %lld, phi = %g, e = %g)\n", p.run_path.c_str(),
+              to_string(run.config().geometry).c_str(), a.dimension, static_cast<long long>(run.config().particles),
+              a.packing_fraction, a.restitution);
+  std::printf("  slope d lnT/d tau: fit %s ± %s on tau in [%g, %g] (%zu samples); theory %s (Maxwellian %s); "
+              "relative deviation %s\n",
+              format_value(a.fit.slope, 5).c_str(), format_value(a.fit.slope_standard_error, 2).c_str(),
+              a.fit.window_begin, a.fit.window_end, a.fit.point_count, format_value(a.slope_theory, 5).c_str(),
+              format_value(a.slope_theory_maxwellian, 5).c_str(), format_value(a.relative_deviation, 3).c_str());
+  if (a.onset) {
+    const auto& o = *a.onset;
+    std::printf("  onset: T leaves the fit by more than %g in ln T at tau = %s (bracket %s … %s%s), t = %s",
+                a.onset_threshold, format_value(o.tau).c_str(), format_value(o.tau_lower).c_str(),
+                format_value(o.tau_upper).c_str(), o.upper_reached ? "" : ", 2δ never reached",
+                format_value(a.onset_time).c_str());
+    if (o.break_tau) std::printf("; break point %s", format_value(*o.break_tau).c_str());
+    if (o.noise_uncertainty) std::printf(" ± %s (noise)", format_value(*o.noise_uncertainty, 2).c_str());
+    std::printf("\n");
+  } else {
+    std::printf("  onset: none — T stays within %g of the fitted line (in ln T) up to tau = %s\n", a.onset_threshold,
+                format_value(a.tau.back()).c_str());
+  }
+  std::printf("  cooling rate up to the onset: zeta/zeta_Enskog = %s ± %s (%zu samples); a2 measured %s, theory %s\n",
+              format_value(a.cooling_ratio_mean).c_str(), format_value(a.cooling_ratio_error, 2).c_str(),
+              a.cooling_ratio_samples, format_value(a.sonine_measured, 3).c_str(),
+              format_value(a.sonine_theory, 3).c_str());
+  if (run.config().geometry != Geometry::hcs)
+    std::printf("  note: this is a %s run; Haff's law describes free cooling (hcs) only\n",
+                to_string(run.config().geometry).c_str());
+  if (a.dropped_samples > 0) std::printf("  note: %zu samples dropped (repeated tau or T <= 0)\n", a.dropped_samples);
+  return exit_ok;
+}
+
+int run_frames(const Parsed& p, const RunFileReader& run) {
+  const bool clusters = p.analysis == "clusters";
+  if (run.frame_count() == 0) run.frame(0);  // throws the reader's "no particle snapshots" error
+  Table frames = make_frame_table(clusters ? "clusters" : "fields");
+  Table sizes("cluster_sizes");
+  sizes.add_column("frame", "1");
+  sizes.add_column("tau", "collisions per particle");
+  sizes.add_column("rank", "1", "0 = largest cluster");
+  sizes.add_column("cells", "1", "dense cells in the cluster");
+  sizes.add_column("particles", "1");
+  sizes.add_column("particle_fraction", "1", "particles / N");
+  Table modes("modes");
+  modes.add_column("frame", "1");
+  modes.add_column("tau", "collisions per particle");
+  modes.add_column("axis", "1", "0 = x, 1 = y, 2 = z");
+  modes.add_column("k", "1/sigma", "|k| of the smallest wavevector along the axis");
+  modes.add_column("structure_factor", "1", "S(k)");
+  modes.add_column("transverse_squared_amplitude", "T_ref/m", "|u_perp(k)|^2");
+  modes.add_column("transverse_relative_energy", "1", "N m|u_perp|^2/((D-1)T), noise level 1");
+
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  double first_cluster_tau = nan, first_vortex_tau = nan, max_largest = 0.0, max_inhomogeneity = 0.0;
+  double max_transverse = 0.0, max_structure = 0.0, max_flow = 0.0;
+  std::size_t max_clusters = 0;
+  for (std::size_t k = 0; k < run.frame_count(); ++k) {
+    const Frame frame = run.frame(k);
+    FrameDiagnostics d;
+    try {
+      d = diagnose_frame(frame, p.frames);
+    } catch (const std::invalid_argument& e) {
+      throw std::invalid_argument("frame " + std::to_string(k) + ": " + e.what());
+    }
+    add_frame_row(frames, k, d);
+    for (std::size_t r = 0; r < d.clusters.cluster_count; ++r)
+      sizes.add_row({static_cast<double>(k), d.tau, static_cast<double>(r),
+                     static_cast<double>(d.clusters.cells_per_cluster[r]),
+                     static_cast<double>(d.clusters.particles_per_cluster[r]),
+                     static_cast<double>(d.clusters.particles_per_cluster[r]) / static_cast<double>(frame.size())});
+    const auto ks = analysis::smallest_wavevectors(frame);
+    for (std::size_t axis = 0; axis < ks.size(); ++axis)
+      modes.add_row({static_cast<double>(k), d.tau, static_cast<double>(axis),
+                     std::sqrt(ks[axis][0] * ks[axis][0] + ks[axis][1] * ks[axis][1] + ks[axis][2] * ks[axis][2]),
+                     d.structure.per_axis[axis], d.modes.squared_amplitude[axis], d.modes.relative_energy[axis]});
+    if (d.clusters.cluster_count > 0 && std::isnan(first_cluster_tau)) first_cluster_tau = d.tau;
+    if (d.transverse_energy_max > p.vortex_threshold && std::isnan(first_vortex_tau)) first_vortex_tau = d.tau;
+    max_clusters = std::max(max_clusters, d.clusters.cluster_count);
+    max_largest = std::max(max_largest, d.clusters.largest_cluster_fraction);
+    max_inhomogeneity = std::max(max_inhomogeneity, d.clusters.inhomogeneity_index);
+    max_transverse = std::max(max_transverse, d.transverse_energy_max);
+    max_structure = std::max(max_structure, d.structure_factor_max);
+    max_flow = std::max(max_flow, d.flow_energy_fraction);
+  }
+  Summary s;
+  s.add("frames", static_cast<double>(run.frame_count()), "1", "snapshots analysed");
+  s.add("cell_side_target", p.frames.field.cell_side, "sigma", "--cell-side");
+  s.add("threshold_sigmas", p.frames.clusters.threshold_sigmas, "1", "--threshold-sigmas: dense if N_c > <N> + k sqrt(Var_hom)");
+  s.add("vortex_threshold", p.vortex_threshold, "1", "--vortex-threshold on the transverse relative energy");
+  s.add("first_cluster_tau", first_cluster_tau, "collisions per particle", "first frame with a cluster (nan: none)");
+  s.add("first_vortex_tau", first_vortex_tau, "collisions per particle",
+        "first frame whose transverse relative energy exceeds the vortex threshold (nan: none)");
+  s.add("max_cluster_count", static_cast<double>(max_clusters), "1", "");
+  s.add("max_largest_cluster_fraction", max_largest, "1", "");
+  s.add("max_inhomogeneity_index", max_inhomogeneity, "1", "");
+  s.add("max_transverse_energy", max_transverse, "1", "");
+  s.add("max_structure_factor", max_structure, "1", "");
+  s.add("max_flow_energy_fraction", max_flow, "1", "");
+  if (clusters)
+    write_outputs(p, {&frames, &sizes}, s, "clusters_summary");
+  else
+    write_outputs(p, {&frames, &modes}, s, "fields_summary");
+
+  std::printf("%s analysis of %s: %zu frames, tau %s … %s\n", p.analysis.c_str(), p.run_path.c_str(), run.frame_count(),
+              format_value(frames.columns[2].values.front()).c_str(), format_value(frames.columns[2].values.back()).c_str());
+  if (std::isnan(first_cluster_tau))
+    std::printf("  clusters: none detected (largest inhomogeneity index %s)\n", format_value(max_inhomogeneity, 3).c_str());
+  else
+    std::printf("  clusters: first at tau = %s; up to %zu clusters, largest holds %s of the particles\n",
+                format_value(first_cluster_tau).c_str(), max_clusters, format_value(max_largest, 3).c_str());
+  if (std::isnan(first_vortex_tau))
+    std::printf("  vortices: none (transverse-mode energy at most %s × noise, threshold %g)\n",
+                format_value(max_transverse, 3).c_str(), p.vortex_threshold);
+  else
+    std::printf("  vortices: transverse-mode energy above %g × noise from tau = %s (max %s)\n", p.vortex_threshold,
+                format_value(first_vortex_tau).c_str(), format_value(max_transverse, 3).c_str());
+  std::printf("  max S(k_min) %s, max flow-energy fraction %s\n", format_value(max_structure, 3).c_str(),
+              format_value(max_flow, 3).c_str());
+  return exit_ok;
+}
+
+int run_stress(const Parsed& p, const RunFileReader& run) {
+  const StressAnalysis a = analyze_stress(run, p.blocks);
+  write_outputs(p, {&a.series}, a.summary, "stress_summary");
+  auto value = [&](const std::string& name) {
+    for (const auto& e : a.summary.entries)
+      if (e.name == name) return e.value;
+    return std::numeric_limits<double>::quiet_NaN();
+  };
+  const RunConfig& c = run.config();
+  std::printf("stress analysis of %s (%s, D = %d): %zu intervals, steady from tau = %s (MSER-5 on %s)\n",
+              p.run_path.c_str(), to_string(c.geometry).c_str(), c.dimension, a.series.rows(),
+              format_value(value("transient_end_tau")).c_str(), a.steady_series.c_str());
+  const std::string xy = "P_xy";
+  std::printf("  p = %s ± %s, P_xy = %s ± %s, p/(nT) = %s ± %s\n", format_value(value("p_mean")).c_str(),
+              format_value(value("p_error"), 2).c_str(), format_value(value(xy + "_mean")).c_str(),
+              format_value(value(xy + "_error"), 2).c_str(), format_value(value("p_reduced_mean")).c_str(),
+              format_value(value("p_reduced_error"), 2).c_str());
+  if (c.geometry == Geometry::hcs)
+    std::printf("  Enskog p/(nT) = %s\n", format_value(value("p_reduced_enskog")).c_str());
+  if (c.geometry == Geometry::shear) {
+    std::printf("  reduced: S* = %s ± %s, T* = %s ± %s, p* = %s ± %s\n", format_value(value("S_star_mean")).c_str(),
+                format_value(value("S_star_error"), 2).c_str(), format_value(value("T_star_mean")).c_str(),
+                format_value(value("T_star_error"), 2).c_str(), format_value(value("p_star_mean")).c_str(),
+                format_value(value("p_star_error"), 2).c_str());
+    if (!std::isnan(value("S_star_gd99"))) {
+      std::printf("  GD99: S* = %s, T* = %s, p* = %s;  Lun 1984: S* = %s, T* = %s, p* = %s\n",
+                  format_value(value("S_star_gd99")).c_str(), format_value(value("T_star_gd99")).c_str(),
+                  format_value(value("p_star_gd99")).c_str(), format_value(value("S_star_lun")).c_str(),
+                  format_value(value("T_star_lun")).c_str(), format_value(value("p_star_lun")).c_str());
+    }
+  }
+  print_lines(a.notes);
+  return exit_ok;
+}
+
+int run_profiles(const Parsed& p, const RunFileReader& run) {
+  const ProfileAnalysis a = analyze_profiles(run, p.blocks);
+  std::vector<const Table*> tables;
+  if (a.has_strips) tables.push_back(&a.profiles);
+  write_outputs(p, tables, a.summary, "profiles_summary");
+  std::printf("profiles analysis of %s (conduction, D = %d)\n", p.run_path.c_str(), run.config().dimension);
+  if (a.has_strips) std::printf("  %zu strips, %zu columns in profiles.csv\n", a.profiles.rows(), a.profiles.columns.size());
+  for (const auto& e : a.summary.entries)
+    if (e.name.rfind("wall_heat_flux_", 0) == 0 && e.name.find("_mean") != std::string::npos)
+      std::printf("  %s = %s\n", e.name.c_str(), format_value(e.value).c_str());
+  print_lines(a.notes);
+  return exit_ok;
+}
+
+}  // namespace
+
+int command_analyze(const std::vector<std::string>& args) {
+  Parsed p;
+  po::options_description opts(
+      "grainflow analyze {haff|clusters|fields|stress|profiles} RUN.h5 [options]\n\noptions");
+  opts.add_options()("help,h", "show this help")(
+      "output,o", po::value<std::string>(&p.output),
+      "output directory DIR (default: beside RUN.h5, RUN's stem + \"_analysis\"); created if needed")(
+      "fit-min", po::value<double>(&p.haff.fit_min)->default_value(default_fit_min),
+      "haff: start of the fit window in collisions per particle")(
+      "fit-max", po::value<double>(&p.haff.fit_max)->default_value(default_fit_max),
+      "haff: end of the fit window (clipped to the last sample)")(
+      "threshold", po::value<double>(&p.haff.onset.threshold)->default_value(analysis::default_onset_threshold),
+      "haff: onset threshold delta on ln T - fit (0.05: T 5% above the fitted line)")(
+      "persistence", po::value<double>(&p.haff.onset.persistence_span)->default_value(analysis::default_persistence_span),
+      "haff: collisions per particle the deviation must persist")(
+      "cell-side", po::value<double>(&p.frames.field.cell_side)->default_value(analysis::default_cell_side),
+      "clusters, fields: target cell side of the density field, sigma")(
+      "threshold-sigmas",
+      po::value<double>(&p.frames.clusters.threshold_sigmas)->default_value(analysis::default_threshold_sigmas),
+      "clusters, fields: dense-cell threshold in homogeneous-noise units")(
+      "vortex-threshold", po::value<double>(&p.vortex_threshold)->default_value(default_vortex_threshold),
+      "clusters, fields: transverse-mode relative energy (noise = 1) that counts as a vortex")(
+      "blocks", po::value<std::size_t>(&p.blocks)->default_value(10),
+      "stress, profiles: blocks for the block-average errors (>= 2)");
+  po::options_description hidden;
+  hidden.add_options()("analysis", po::value<std::string>(&p.analysis))("run", po::value<std::string>(&p.run_path));
+  po::options_description all;
+  all.add(opts).add(hidden);
+  po::positional_options_description positional;
+  positional.add("analysis", 1).add("run", 1);
+  po::variables_map vm;
+  try {
+    po::store(po::command_line_parser(args).options(all).positional(positional).run(), vm);
+    po::notify(vm);
+  } catch (const po::error& e) {
+    report_error(std::string("analyze: ") + e.what() + " (see grainflow analyze --help)");
+    return exit_bad_input;
+  }
+  if (vm.count("help")) {
+    std::cout << opts << "\n" << analyses_help << "\n";
+    return exit_ok;
+  }
+  const std::vector<std::string> known{"haff", "clusters", "fields", "stress", "profiles"};
+  if (p.analysis.empty()) {
+    report_error("analyze: name an analysis (haff, clusters, fields, stress, profiles) and a run file");
+    return exit_bad_input;
+  }
+  if (std::find(known.begin(), known.end(), p.analysis) == known.end()) {
+    report_error("analyze: unknown analysis '" + p.analysis + "' (choose haff, clusters, fields, stress or profiles)");
+    return exit_bad_input;
+  }
+  if (p.run_path.empty()) {
+    report_error("analyze " + p.analysis + ": missing the run file (grainflow analyze " + p.analysis + " RUN.h5)");
+    return exit_bad_input;
+  }
+  if (p.blocks < 2) {
+    report_error("analyze: --blocks must be at least 2");
+    return exit_bad_input;
+  }
+  if (!(p.frames.field.cell_side > 0.0) || !(p.frames.clusters.threshold_sigmas >= 0.0) ||
+      !(p.haff.onset.threshold > 0.0) || !(p.haff.onset.persistence_span >= 0.0)) {
+    report_error("analyze: --cell-side and --threshold must be > 0, --threshold-sigmas and --persistence >= 0");
+    return exit_bad_input;
+  }
+  if (!std::filesystem::exists(p.run_path)) {
+    report_error("run file '" + p.run_path + "' does not exist");
+    return exit_bad_input;
+  }
+  if (p.output.empty()) p.output = default_output_directory(p.run_path);
+  try {
+    const RunFileReader run(p.run_path);
+    if (p.analysis == "haff") return run_haff(p, run);
+    if (p.analysis == "stress") return run_stress(p, run);
+    if (p.analysis == "profiles") return run_profiles(p, run);
+    return run_frames(p, run);
+  } catch (const RunFileError& e) {
+    report_error(e.what());
+    return exit_bad_input;
+  } catch (const OutputError& e) {
+    report_error(e.what());
+    return exit_bad_input;
+  } catch (const std::invalid_argument& e) {
+    report_error("analyze " + p.analysis + " '" + p.run_path + "': " + e.what());
+    return exit_bad_input;
+  }
 }
 
 }  // namespace grainflow::cli

@@ -13,5 +13,6 @@ grainflow_add_tests(grainflow_engine_physics_tests physics
   equilibrium_physics_test.cpp
   hcs_physics_test.cpp
   collapse_physics_test.cpp
+  shear_physics_test.cpp
 )
 target_link_libraries(grainflow_engine_physics_tests PRIVATE grainflow_engine grainflow_analysis)
