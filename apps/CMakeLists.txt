@@ -10,6 +10,7 @@ add_executable(grainflow
   analyze_frames.cpp
   analyze_stress.cpp
   analyze_profiles.cpp
+  onset_study.cpp
 )
 target_link_libraries(grainflow PRIVATE grainflow_engine grainflow_analysis)
 if(TARGET grainflow_render)

@@ -39,6 +39,7 @@ const KeySpec key_specs[] = {
     {"conduction.hot_temperature", "4", "T_h > 0 of the wall at x = L_x (conduction)"},
     {"conduction.external_force", "0", "body force F_x per particle (conduction), |F| L_x < 20 T_c"},
     {"conduction.aspect_ratio", "2", "L_x / L_y, 0.25 … 50 (conduction; L_z = L_y)"},
+    {"conduction.strip_width", "1", "profile strip width w in σ, 0.05 … L_x/4 (recorded at w/2 as well)"},
 };
 
 [[noreturn]] void reject(const std::string& key, const std::string& value, const std::string& allowed) {
@@ -140,6 +141,8 @@ RunConfig resolve(const po::variables_map& vm) {
   c.aspect_ratio = to_double("conduction.aspect_ratio", raw["conduction.aspect_ratio"], "0.25 ≤ L_x/L_y ≤ 50");
   if (!(c.aspect_ratio >= 0.25 && c.aspect_ratio <= 50.0))
     reject("conduction.aspect_ratio", raw["conduction.aspect_ratio"], "0.25 ≤ L_x/L_y ≤ 50");
+  positive("conduction.strip_width", c.strip_width, "0.05 ≤ w ≤ L_x/4 (σ)");
+  if (c.strip_width < 0.05) reject("conduction.strip_width", raw["conduction.strip_width"], "0.05 ≤ w ≤ L_x/4 (σ)");
   c.file = raw["output.file"];
   if (c.file.empty()) reject("output.file", c.file, "a file path");
   if (c.sample_interval > c.collisions_per_particle)

@@ -43,6 +43,7 @@ struct RunConfig {
   double hot_temperature = 4.0;      ///< T_h at x = L_x
   double external_force = 0.0;       ///< F_x per particle (negative: from the hot wall towards the cold one)
   double aspect_ratio = 2.0;         ///< L_x / L_y (L_z = L_y)
+  double strip_width = 1.0;          ///< profile strip width w (σ); profiles are recorded at w/2 too
 
   /// Every key with its resolved value, in INI form (written to the run file's /parameters).
   std::map<std::string, std::string> resolved;

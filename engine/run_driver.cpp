@@ -10,6 +10,7 @@
 #include "engine/boundary_lees_edwards.h"
 #include "engine/boundary_periodic.h"
 #include "engine/boundary_thermal_walls.h"
+#include "engine/observe_strips.h"
 #include "engine/observe_stress.h"
 #include "engine/observe_thermo.h"
 #include "engine/observe_walls.h"
@@ -92,7 +93,20 @@ RunSummary run_system(const RunConfig& cfg, const RunOptions& opt, Boundary boun
   WallFluxObserver<D> walls;
   sim.add_observer(stress);
   const bool has_walls = geometry == FrameGeometry::walls_x;
-  if (has_walls) sim.add_observer(walls);
+  if (has_walls && cfg.strip_width > box[0] / 4.0)
+    throw ConfigError("conduction.strip_width = " + format_number(cfg.strip_width) +
+                      " is not allowed: expected 0.05 ≤ w ≤ L_x/4 = " + format_number(box[0] / 4.0));
+  const double centre_range = box[0] - settings.diameter;
+  const int strip_count = std::max(1, static_cast<int>(std::lround(centre_range / (0.5 * cfg.strip_width))));
+  StripProfileObserver<D> strips(box, 0.5 * settings.diameter, box[0] - 0.5 * settings.diameter, strip_count,
+                                 kin.acceleration[0] * settings.rule.mass);
+  if (has_walls) {
+    sim.add_observer(walls);
+    sim.add_observer(strips);
+    extra["strips.count"] = std::to_string(strip_count);
+    extra["strips.width"] = format_number(strips.width());
+    extra["strips.origin"] = format_number(strips.origin());
+  }
 
   RunSummary summary;
   summary.output = opt.output.empty() ? cfg.file : opt.output;
@@ -110,7 +124,20 @@ RunSummary run_system(const RunConfig& cfg, const RunOptions& opt, Boundary boun
   writer.declare_observable(ob::energy_dissipated, {}, run_file::energy_unit);
   writer.declare_observable(ob::dissipation_rate, {}, run_file::dissipation_rate_unit);
   writer.declare_observable(ob::tc_elastic_fraction, {}, run_file::dimensionless);
-  if (has_walls) writer.declare_observable("wall_heat_flux", {2}, "T_ref/(sigma^(D-1)*sigma*sqrt(m/T_ref))");
+  namespace st = run_file::strips;
+  if (has_walls) {
+    writer.declare_observable("wall_heat_flux", {2}, st::heat_flux_unit);
+    const hsize_t ns = static_cast<hsize_t>(strip_count), np = ns + 1;
+    writer.declare_observable(st::number_density, {ns}, st::density_unit);
+    writer.declare_observable(st::temperature, {ns}, run_file::energy_unit);
+    writer.declare_observable(st::dissipation_rate, {ns}, run_file::dissipation_rate_unit);
+    writer.declare_observable(st::collision_frequency, {ns}, "1/(sigma*sqrt(m/T_ref))");
+    writer.declare_observable(st::force_work, {ns}, run_file::dissipation_rate_unit);
+    writer.declare_observable(st::heat_flux_kinetic, {np}, st::heat_flux_unit);
+    writer.declare_observable(st::heat_flux_collisional, {np}, st::heat_flux_unit);
+    writer.declare_observable(st::pressure_xx_kinetic, {np}, run_file::pressure_unit);
+    writer.declare_observable(st::pressure_xx_collisional, {np}, run_file::pressure_unit);
+  }
   writer.write_parameter("status", "running");
 
   const auto target_collisions = static_cast<std::uint64_t>(std::llround(cfg.collisions_per_particle * n / 2.0));
@@ -137,6 +164,16 @@ RunSummary run_system(const RunConfig& cfg, const RunOptions& opt, Boundary boun
     if (has_walls) {
       const auto q = walls.close_interval(s, wall_area);
       row["wall_heat_flux"] = {q[0], q[1]};
+      auto prof = strips.close_interval(s);
+      row[st::number_density] = std::move(prof.number_density);
+      row[st::temperature] = std::move(prof.temperature);
+      row[st::dissipation_rate] = std::move(prof.dissipation_rate);
+      row[st::collision_frequency] = std::move(prof.collision_frequency);
+      row[st::force_work] = std::move(prof.force_work);
+      row[st::heat_flux_kinetic] = std::move(prof.heat_flux_kinetic);
+      row[st::heat_flux_collisional] = std::move(prof.heat_flux_collisional);
+      row[st::pressure_xx_kinetic] = std::move(prof.pressure_xx_kinetic);
+      row[st::pressure_xx_collisional] = std::move(prof.pressure_xx_collisional);
     }
     writer.append_observables(static_cast<std::int64_t>(s.collisions), s.time, row);
     const bool snapshot_due =

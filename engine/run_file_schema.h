@@ -42,6 +42,24 @@ inline constexpr const char* dissipation_rate = "dissipation_rate";             
 inline constexpr const char* tc_elastic_fraction = "tc_elastic_fraction";          ///< TC-elastic collisions / all, per interval
 }  // namespace observable
 
+/// Conduction strip profiles (engine/observe_strips.h), one row per sample interval. Strips are
+/// [x0 + k w_f, x0 + (k+1) w_f) over the centre range [σ/2, L_x − σ/2], x0 = σ/2 (parameter
+/// strips.origin), fine width w_f ≈ conduction.strip_width / 2 (parameter strips.width); plane
+/// quantities are at x_p = x0 + p w_f, p = 0 … strips (the wall contact planes included).
+namespace strips {
+inline constexpr const char* number_density = "strips/number_density";                    ///< per strip, 1/σ^D
+inline constexpr const char* temperature = "strips/temperature";                          ///< per strip, T_ref
+inline constexpr const char* dissipation_rate = "strips/dissipation_rate";                ///< per strip
+inline constexpr const char* collision_frequency = "strips/collision_frequency";          ///< per strip and particle
+inline constexpr const char* force_work = "strips/force_work";                            ///< per strip and volume
+inline constexpr const char* heat_flux_kinetic = "strips/heat_flux_kinetic";              ///< per plane (MOP)
+inline constexpr const char* heat_flux_collisional = "strips/heat_flux_collisional";      ///< per plane (MOP)
+inline constexpr const char* pressure_xx_kinetic = "strips/pressure_xx_kinetic";          ///< per plane (MOP)
+inline constexpr const char* pressure_xx_collisional = "strips/pressure_xx_collisional";  ///< per plane (MOP)
+inline constexpr const char* heat_flux_unit = "T_ref*sqrt(T_ref/m)/sigma^(D-1)";
+inline constexpr const char* density_unit = "1/sigma^D";
+}  // namespace strips
+
 /// Full path of an observable's element group.
 inline std::string observable_path(const std::string& name) { return std::string(observables_group) + "/" + name; }
 

@@ -1,0 +1,89 @@
+#pragma once
+// The cluster-onset diagnostic behind `grainflow onset` (physics.md §3): homogeneous cooling runs
+// over system sizes × seeds, executed in-process on a few threads, each analysed for the departure
+// from Haff's law, growing transverse (vortex) modes and density clusters; results per size beside
+// the kinetic-theory critical lengths.
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "apps/analyze_frames.h"
+#include "apps/analyze_haff.h"
+#include "engine/config.h"
+
+namespace grainflow::cli {
+
+/// Default fit window of the onset study, τ ∈ [10, 40]: in boxes of 1.5–2 L_c,vortex the vortex
+/// energy grows by e^{2s⊥ζ0τ/ω} with 2s⊥ζ0/ω ≈ 0.07 per collision (physics.md §3.3, N = 4000 at
+/// φ = 0.3, e = 0.85) and bends T(τ) from τ ≈ 50 on, so a longer window would absorb the onset into
+/// the fit; τ ≈ 40 is also where physics.md §2.3 expects N = 1000 to still follow Haff within 5%.
+inline constexpr double default_onset_fit_max = 40.0;
+
+/// Default first τ of the transverse-mode growth fit (after the Maxwellian start relaxed) and the
+/// saturation level that ends it: the relative energy stops growing exponentially once the mode
+/// carries a few percent of the kinetic energy, i.e. relative energy ≈ 0.05 N.
+inline constexpr double default_growth_fit_start = 10.0;
+inline constexpr double growth_saturation_fraction = 0.05;
+
+struct OnsetOptions {
+  int dimension = 3;
+  double packing_fraction = 0.3;  ///< φ
+  double restitution = 0.85;      ///< e
+  std::vector<std::int64_t> sizes{256, 500, 1000, 2000, 4000};
+  int seeds = 3;
+  std::uint64_t first_seed = 1;
+  double collisions_per_particle = 300.0;
+  double sample_interval = 1.0;    ///< τ between temperature samples
+  double snapshot_interval = 5.0;  ///< τ between particle snapshots for the field diagnostics
+  double tc_time = 0.0;            ///< TC model contact duration (0: off)
+  int jobs = 2;
+  std::string output_directory;
+  bool keep_runs = false;
+  HaffOptions haff;                 ///< fit window defaults to [10, 40]
+  FrameDiagnosticsOptions frames;
+  double vortex_threshold = default_vortex_threshold;
+
+  OnsetOptions() { haff.fit_max = default_onset_fit_max; }
+};
+
+/// What one run showed.
+struct OnsetRun {
+  std::int64_t particles = 0;
+  std::uint64_t seed = 0;
+  double box_length = 0.0;     ///< L/σ (cubic or square box)
+  std::string run_file;
+  std::string error;           ///< non-empty if the run or its analysis failed
+  bool collapsed = false;      ///< stopped by the inelastic-collapse guard
+  double tau_reached = 0.0;
+  double wall_seconds = 0.0;
+  double slope_fit = 0.0;
+  std::optional<analysis::HaffOnset> onset;
+  double max_deviation = 0.0;        ///< max of ln T − fit after the window
+  double max_transverse_energy = 0.0;
+  std::optional<double> vortex_tau;  ///< first τ of two successive frames above the vortex threshold
+  std::optional<double> transverse_growth;  ///< fitted d ln(relative energy)/dτ
+  std::optional<double> cluster_tau;        ///< first frame with a cluster
+  double max_largest_cluster_fraction = 0.0;
+  double max_structure_factor = 0.0;
+  double max_flow_energy_fraction = 0.0;
+  std::size_t frames = 0;
+
+  bool homogeneous() const { return error.empty() && !onset && !vortex_tau && !cluster_tau; }
+};
+
+/// Builds the configuration of one run (throws ConfigError for invalid φ, e, N, …).
+RunConfig onset_run_config(const OnsetOptions& options, std::int64_t particles, std::uint64_t seed);
+
+/// Runs every size × seed on options.jobs threads; `on_finished` is called (serialised) after each
+/// run with the run, the number finished and the total.
+std::vector<OnsetRun> run_onset_study(const OnsetOptions& options,
+                                      void (*on_finished)(const OnsetRun&, std::size_t, std::size_t));
+
+/// Runs and analyses one system; never throws (failures land in OnsetRun::error).
+OnsetRun run_one(const OnsetOptions& options, std::int64_t particles, std::uint64_t seed);
+
+/// Box edge L = (N v_p/φ)^(1/D) of a cubic (square) periodic box, v_p = πσ³/6 (πσ²/4).
+double box_length(int dimension, std::int64_t particles, double packing_fraction);
+
+}  // namespace grainflow::cli

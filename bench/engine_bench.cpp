@@ -1,0 +1,432 @@
+// Engine benchmark (issue 3): collisions per second on one core for the systems of the issue's
+// table, with wall time, peak memory and bytes per particle, and a mode that runs one independent
+// simulation per core to measure the throughput of the whole machine.
+//
+// Every measurement runs in a fresh child process (fork), so that peak memory (VmHWM) belongs to
+// one system only and no run warms the caches of the next. Prepared states (Lubachevsky–Stillinger
+// growth + relaxation, exactly as `grainflow run` prepares them) are cached on disk, because at
+// N = 10^6 preparing costs more than measuring; only the event loop is timed, and the set-up that
+// precedes it (building the Simulation: cells, first predictions) is reported so that it can be
+// checked to stay below 10% of the run.
+//
+// Elastic runs must conserve kinetic energy to a relative 1e-9, inelastic periodic runs must
+// balance kinetic energy against the dissipated energy to the same bar; the program fails (exit
+// status 1) otherwise.
+#include <sys/resource.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <ctime>
+#include <fstream>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "engine/boundary_lees_edwards.h"
+#include "engine/boundary_periodic.h"
+#include "engine/kinematics.h"
+#include "engine/prepare_state.h"
+#include "engine/simulation.h"
+
+namespace {
+
+using namespace grainflow;
+constexpr int D = 3;
+
+enum class Kind { elastic, hcs, shear };
+
+struct System {
+  const char* name;
+  Kind kind;
+  std::size_t n;
+  double phi;
+  double restitution;
+  double collisions_full;   ///< collisions per measured run (full mode)
+  double collisions_quick;  ///< ... quick mode (0: skipped)
+  const char* target;       ///< issue 3 target
+  const char* smallenburg;  ///< public codes, issue 3 table (collisions/s on this machine class)
+  const char* dynamo;
+};
+
+// Run lengths: long enough that building the Simulation is < 10% of the timed loop and the whole
+// benchmark stays under ~10 minutes.
+const System systems[] = {
+    {"elastic N=1e3 phi=0.3", Kind::elastic, 1000, 0.3, 1.0, 4e6, 4e5, ">= 1.2 M", "0.68 M", "0.13 M"},
+    {"elastic N=1e4 phi=0.3", Kind::elastic, 10000, 0.3, 1.0, 4e6, 4e5, ">= 1.2 M", "0.61 M", "0.13 M"},
+    {"elastic N=1e5 phi=0.3", Kind::elastic, 100000, 0.3, 1.0, 4e6, 6e5, ">= 0.8 M", "0.28 M", "0.080 M"},
+    {"elastic N=1e6 phi=0.3", Kind::elastic, 1000000, 0.3, 1.0, 8e6, 0, ">= 0.6 M", "0.17 M", "0.047 M"},
+    {"elastic N=1e5 phi=0.5", Kind::elastic, 100000, 0.5, 1.0, 4e6, 6e5, "-", "-", "-"},
+    {"HCS e=0.85 N=1e3", Kind::hcs, 1000, 0.3, 0.85, 4e6, 4e5, "within 20% of elastic", "(none)", "0.11 M"},
+    {"shear e=0.85 N=1e3", Kind::shear, 1000, 0.3, 0.85, 4e6, 4e5, "within 20% of elastic", "(none)", "0.058 M"},
+    {"shear e=0.85 N=1e4", Kind::shear, 10000, 0.3, 0.85, 4e6, 4e5, "within 20% of elastic", "(none)", "0.064 M"},
+};
+
+/// What a child reports back through its pipe.
+struct Measurement {
+  int ok = 0;
+  double collisions = 0, seconds = 0, setup_seconds = 0;
+  double start_clock = 0, end_clock = 0;  ///< CLOCK_MONOTONIC, shared by all processes
+  double peak_kib = 0, base_kib = 0;      ///< VmHWM of the child; VmRSS before the state was loaded
+  double energy_error = 0;                ///< relative; elastic: ΔK/K, HCS: (ΔK + dissipated)/K
+  char message[200] = {};
+};
+
+double monotonic_seconds() {
+  timespec ts;
+  clock_gettime(CLOCK_MONOTONIC, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
+double status_kib(const char* field) {
+  std::ifstream in("/proc/self/status");
+  std::string line;
+  const std::size_t len = std::strlen(field);
+  while (std::getline(in, line))
+    if (line.compare(0, len, field) == 0) return std::atof(line.c_str() + len + 1);
+  return 0.0;
+}
+
+Vec<D> box_for(const System& s) {
+  return Vec<D>::Constant(std::cbrt(static_cast<double>(s.n) * particle_volume<D>(1.0) / s.phi));
+}
+
+std::string cache_dir() {
+  const char* env = std::getenv("GRAINFLOW_BENCH_CACHE");
+  return env ? env : "/tmp/grainflow_bench_cache";
+}
+
+std::string cache_file(const System& s) {
+  char name[128];
+  std::snprintf(name, sizeof name, "/state_3d_n%zu_phi%.3f_seed7.bin", s.n, s.phi);
+  return cache_dir() + name;
+}
+
+bool load_state(const System& s, ParticleStore<D>& p) {
+  std::ifstream in(cache_file(s), std::ios::binary);
+  if (!in) return false;
+  std::uint64_t n = 0;
+  in.read(reinterpret_cast<char*>(&n), sizeof n);
+  if (!in || n != s.n) return false;
+  p.resize(s.n);
+  for (std::size_t i = 0; i < s.n; ++i) {
+    in.read(reinterpret_cast<char*>(p.position[i].data()), sizeof(double) * D);
+    in.read(reinterpret_cast<char*>(p.velocity[i].data()), sizeof(double) * D);
+  }
+  return static_cast<bool>(in);
+}
+
+/// Prepares (in a child: the preparation's memory must not count for the parent) and caches.
+bool ensure_state(const System& s) {
+  ParticleStore<D> probe;
+  if (load_state(s, probe)) return true;
+  mkdir(cache_dir().c_str(), 0755);
+  std::fprintf(stderr, "  preparing N=%zu phi=%.2f (cached in %s) ...\n", s.n, s.phi, cache_dir().c_str());
+  const pid_t pid = fork();
+  if (pid == 0) {
+    const Vec<D> box = box_for(s);
+    Rng rng(7);
+    PreparationReport report;
+    ParticleStore<D> p = prepare_particles<D, PeriodicBoundary<D>>(
+        s.n, box, 1.0, {}, 1.0, rng, [&] { return PeriodicBoundary<D>(box); }, report);
+    const std::string tmp = cache_file(s) + ".tmp." + std::to_string(getpid());
+    std::ofstream out(tmp, std::ios::binary);
+    const std::uint64_t n = s.n;
+    out.write(reinterpret_cast<const char*>(&n), sizeof n);
+    for (std::size_t i = 0; i < s.n; ++i) {
+      out.write(reinterpret_cast<const char*>(p.position[i].data()), sizeof(double) * D);
+      out.write(reinterpret_cast<const char*>(p.velocity[i].data()), sizeof(double) * D);
+    }
+    out.close();
+    _exit(out && std::rename(tmp.c_str(), cache_file(s).c_str()) == 0 ? 0 : 1);
+  }
+  int status = 0;
+  waitpid(pid, &status, 0);
+  return WIFEXITED(status) && WEXITSTATUS(status) == 0 && load_state(s, probe);
+}
+
+double kinetic_energy(const ParticleStore<D>& p) {
+  double k = 0.0;
+  for (const auto& v : p.velocity) k += 0.5 * v.squaredNorm();
+  return k;
+}
+
+/// Runs `collisions` collisions of s after `ready` (the concurrent mode's start barrier).
+Measurement measure(const System& s, double collisions, const std::function<void()>& ready) {
+  Measurement m;
+  m.base_kib = status_kib("VmRSS:");
+  ParticleStore<D> p;
+  if (!load_state(s, p)) {
+    std::snprintf(m.message, sizeof m.message, "cannot read %s", cache_file(s).c_str());
+    return m;
+  }
+  const Vec<D> box = box_for(s);
+  const auto target = static_cast<std::uint64_t>(collisions);
+  SimulationSettings<D> settings;
+  settings.rule.restitution = s.restitution;
+  auto stop = [](auto&) { return false; };
+  try {
+    if (s.kind == Kind::shear) {
+      // As `grainflow run` builds a shear system: lab velocities = streaming + peculiar, γ̇ = 1.
+      Kinematics<D> kin;
+      kin.shear_rate = 1.0;
+      kin.shear_centre = 0.5 * box[1];
+      for (std::size_t i = 0; i < p.size(); ++i) p.velocity[i] += kin.streaming_velocity(p.position[i]);
+      ready();
+      const double t0 = monotonic_seconds();
+      Simulation<D, LeesEdwardsBoundary<D>> sim(LeesEdwardsBoundary<D>(box, kin.shear_rate), std::move(p), settings);
+      const double t1 = monotonic_seconds();
+      sim.set_collision_trigger(target);
+      sim.run(stop);
+      m.end_clock = monotonic_seconds();
+      m.start_clock = t1;
+      m.setup_seconds = t1 - t0;
+      m.collisions = static_cast<double>(sim.collisions());
+    } else if (s.kind == Kind::elastic) {
+      const double k0 = kinetic_energy(p);
+      ready();
+      const double t0 = monotonic_seconds();
+      Simulation<D, PeriodicBoundary<D>> sim(PeriodicBoundary<D>(box), std::move(p), settings);
+      const double t1 = monotonic_seconds();
+      sim.set_collision_trigger(target);
+      sim.run(stop);
+      m.end_clock = monotonic_seconds();
+      m.start_clock = t1;
+      m.setup_seconds = t1 - t0;
+      m.collisions = static_cast<double>(sim.collisions());
+      sim.synchronize();
+      m.energy_error = std::abs(kinetic_energy(sim.particles()) - k0) / k0;
+    } else {
+      // HCS: the temperature falls by ~e^-5 over 100 collisions per particle; restarting from the
+      // state rescaled to T = 1 every 100 keeps the clock's resolution far below the event spacing
+      // (time grows like 1/√T). Each restart costs one Simulation build: < 1% at N = 1000.
+      const auto segment = static_cast<std::uint64_t>(50 * s.n);
+      double setup = 0.0, loop = 0.0, worst = 0.0, done = 0.0;
+      ready();
+      m.start_clock = monotonic_seconds();
+      while (done < collisions) {
+        for (std::size_t i = 0; i < p.size(); ++i) p.local_time[i] = 0.0;
+        set_temperature<D>(p, 1.0, 1.0, [](const Vec<D>&) { return Vec<D>::Zero().eval(); });
+        const double k0 = kinetic_energy(p);
+        const double t0 = monotonic_seconds();
+        Simulation<D, PeriodicBoundary<D>> sim(PeriodicBoundary<D>(box), std::move(p), settings);
+        const double t1 = monotonic_seconds();
+        sim.set_collision_trigger(std::min<std::uint64_t>(segment, target - static_cast<std::uint64_t>(done)));
+        sim.run(stop);
+        loop += monotonic_seconds() - t1;
+        setup += t1 - t0;
+        done += static_cast<double>(sim.collisions());
+        sim.synchronize();
+        worst = std::max(worst, std::abs(kinetic_energy(sim.particles()) + sim.energy_dissipated() - k0) / k0);
+        p = sim.particles();
+      }
+      m.end_clock = monotonic_seconds();
+      m.setup_seconds = setup;
+      m.collisions = done;
+      m.energy_error = worst;
+      m.start_clock = m.end_clock - loop;
+    }
+  } catch (const std::exception& e) {
+    std::snprintf(m.message, sizeof m.message, "%s", e.what());
+    return m;
+  }
+  m.seconds = m.end_clock - m.start_clock;
+  m.peak_kib = status_kib("VmHWM:");
+  m.ok = 1;
+  return m;
+}
+
+/// Runs `copies` simultaneous children of s; they start the timed loop together.
+std::vector<Measurement> run_children(const System& s, double collisions, int copies) {
+  int results[2], go[2];
+  if (pipe(results) != 0 || pipe(go) != 0) throw std::runtime_error("pipe failed");
+  std::vector<pid_t> pids;
+  for (int c = 0; c < copies; ++c) {
+    const pid_t pid = fork();
+    if (pid == 0) {
+      close(results[0]);
+      close(go[1]);
+      auto ready = [&] {
+        char byte;
+        if (read(go[0], &byte, 1) != 1) _exit(2);
+      };
+      const Measurement m = measure(s, collisions, ready);
+      if (write(results[1], &m, sizeof m) != static_cast<ssize_t>(sizeof m)) _exit(3);
+      _exit(0);
+    }
+    pids.push_back(pid);
+  }
+  close(results[1]);
+  close(go[0]);
+  const std::string bytes(static_cast<std::size_t>(copies), 'g');
+  if (write(go[1], bytes.data(), bytes.size()) != static_cast<ssize_t>(bytes.size()))
+    throw std::runtime_error("pipe write failed");
+  close(go[1]);
+  std::vector<Measurement> out;
+  for (int c = 0; c < copies; ++c) {
+    Measurement m;
+    if (read(results[0], &m, sizeof m) == static_cast<ssize_t>(sizeof m)) out.push_back(m);
+  }
+  close(results[0]);
+  for (pid_t pid : pids) waitpid(pid, nullptr, 0);
+  if (static_cast<int>(out.size()) != copies) {
+    Measurement failed;
+    std::snprintf(failed.message, sizeof failed.message, "a child process died");
+    out.assign(1, failed);
+  }
+  return out;
+}
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  const std::size_t k = v.size() / 2;
+  return v.size() % 2 ? v[k] : 0.5 * (v[k - 1] + v[k]);
+}
+
+std::string shell(const char* command) {
+  std::string out;
+  if (FILE* f = popen(command, "r")) {
+    char buffer[256];
+    while (std::fgets(buffer, sizeof buffer, f)) out += buffer;
+    pclose(f);
+  }
+  while (!out.empty() && (out.back() == '\n' || out.back() == ' ')) out.pop_back();
+  return out;
+}
+
+void usage() {
+  std::puts(
+      "grainflow_bench [--quick] [--repeats R] [--only SUBSTRING] [--concurrent K]\n"
+      "  (default) full benchmark, ~10 min: every system of issue 3, median of R = 3 runs\n"
+      "  --quick       shorter runs, N = 1e6 skipped (~30 s)\n"
+      "  --only S      only the systems whose name contains S\n"
+      "  --concurrent K  K independent simulations at once (one per core) against one alone:\n"
+      "                whole-machine throughput and its ratio to one run\n"
+      "  Prepared states are cached in $GRAINFLOW_BENCH_CACHE (default /tmp/grainflow_bench_cache).");
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  bool quick = false;
+  int repeats = 3, concurrent = 0;
+  std::string only;
+  for (int a = 1; a < argc; ++a) {
+    const std::string arg = argv[a];
+    if (arg == "--quick") quick = true;
+    else if (arg == "--repeats" && a + 1 < argc) repeats = std::max(1, std::atoi(argv[++a]));
+    else if (arg == "--only" && a + 1 < argc) only = argv[++a];
+    else if (arg == "--concurrent" && a + 1 < argc) concurrent = std::max(2, std::atoi(argv[++a]));
+    else {
+      usage();
+      return arg == "--help" || arg == "-h" ? 0 : 2;
+    }
+  }
+  std::printf("# grainflow engine benchmark (%s)\n\n", quick ? "quick" : "full");
+  std::printf("- machine: %s, %s logical CPUs\n", shell("lscpu | sed -n 's/^Model name: *//p'").c_str(),
+              shell("nproc").c_str());
+  std::printf("- date: %s\n", shell("date -u '+%Y-%m-%d %H:%M UTC'").c_str());
+  std::printf("- commit: %s%s\n", shell("git -C " GRAINFLOW_SOURCE_DIR " rev-parse --short HEAD 2>/dev/null").c_str(),
+              shell("git -C " GRAINFLOW_SOURCE_DIR " status --porcelain --untracked-files=no 2>/dev/null").empty()
+                  ? ""
+                  : " (with uncommitted changes)");
+  std::printf("- load average before the run: %s\n\n", shell("cut -d' ' -f1-3 /proc/loadavg").c_str());
+  std::fflush(stdout);
+
+  bool failed = false;
+  if (concurrent == 0) {
+    std::printf("| system | collisions/s (median of %d) | min–max | wall s (run) | set-up %% | peak RSS MiB | "
+                "bytes/particle | energy error | target | Smallenburg | DynamO |\n",
+                repeats);
+    std::printf("|---|---|---|---|---|---|---|---|---|---|---|\n");
+  } else {
+    std::printf("| system | one run: collisions/s | %d at once: machine collisions/s | ratio |\n", concurrent);
+    std::printf("|---|---|---|---|\n");
+  }
+  std::fflush(stdout);
+  for (const System& s : systems) {
+    if (!only.empty() && std::string(s.name).find(only) == std::string::npos) continue;
+    const double collisions = quick ? s.collisions_quick : s.collisions_full;
+    if (collisions <= 0) continue;
+    if (concurrent && s.n > 100000) continue;  // two N = 1e6 runs together exceed the time budget
+    if (!ensure_state(s)) {
+      std::printf("| %s | FAILED: could not prepare the state |\n", s.name);
+      failed = true;
+      continue;
+    }
+    if (concurrent == 0) {
+      std::vector<double> rate, wall, setup, peak, bpp;
+      double worst_energy = 0.0;
+      std::string error;
+      for (int r = 0; r < repeats; ++r) {
+        const Measurement m = run_children(s, collisions, 1).front();
+        if (!m.ok) {
+          error = m.message;
+          break;
+        }
+        rate.push_back(m.collisions / m.seconds);
+        wall.push_back(m.seconds);
+        setup.push_back(m.setup_seconds / m.seconds);
+        peak.push_back(m.peak_kib / 1024.0);
+        bpp.push_back((m.peak_kib - m.base_kib) * 1024.0 / static_cast<double>(s.n));
+        worst_energy = std::max(worst_energy, m.energy_error);
+      }
+      if (!error.empty()) {
+        std::printf("| %s | FAILED: %s |\n", s.name, error.c_str());
+        failed = true;
+        continue;
+      }
+      const bool energy_checked = s.kind != Kind::shear;
+      const bool energy_ok = !energy_checked || worst_energy < 1e-9;
+      failed |= !energy_ok;
+      char energy[64];
+      if (energy_checked)
+        std::snprintf(energy, sizeof energy, "%.1e%s", worst_energy, energy_ok ? "" : " FAIL (> 1e-9)");
+      else
+        std::snprintf(energy, sizeof energy, "(driven)");
+      std::printf("| %s | **%.3f M** | %.3f–%.3f | %.2f | %.1f | %.0f | %.0f | %s | %s | %s | %s |\n", s.name,
+                  median(rate) / 1e6, *std::min_element(rate.begin(), rate.end()) / 1e6,
+                  *std::max_element(rate.begin(), rate.end()) / 1e6, median(wall), 100.0 * median(setup),
+                  median(peak), median(bpp), energy, s.target, s.smallenburg, s.dynamo);
+    } else {
+      std::vector<double> one, machine;
+      std::string error;
+      for (int r = 0; r < repeats && error.empty(); ++r) {
+        const Measurement a = run_children(s, collisions, 1).front();
+        const std::vector<Measurement> many = run_children(s, collisions, concurrent);
+        if (!a.ok || !many.front().ok) {
+          error = a.ok ? many.front().message : a.message;
+          break;
+        }
+        one.push_back(a.collisions / a.seconds);
+        double first = many.front().start_clock, last = many.front().end_clock, total = 0.0;
+        for (const Measurement& m : many) {
+          first = std::min(first, m.start_clock);
+          last = std::max(last, m.end_clock);
+          total += m.collisions;
+        }
+        machine.push_back(total / (last - first));
+      }
+      if (!error.empty()) {
+        std::printf("| %s | FAILED: %s |\n", s.name, error.c_str());
+        failed = true;
+        continue;
+      }
+      std::printf("| %s | %.3f M | %.3f M | **%.2f×** |\n", s.name, median(one) / 1e6, median(machine) / 1e6,
+                  median(machine) / median(one));
+    }
+    std::fflush(stdout);
+  }
+  std::printf("\n- load average after the run: %s\n", shell("cut -d' ' -f1-3 /proc/loadavg").c_str());
+  if (failed) {
+    std::fprintf(stderr, "grainflow_bench: FAILED (see the table)\n");
+    return 1;
+  }
+  return 0;
+}
