@@ -2,6 +2,7 @@
 # Depends on engine/ only through the plain-data header engine/frame.h.
 add_library(grainflow_analysis STATIC
   clusters.cpp
+  conduction_profiles.cpp
   density_field.cpp
   flux_law.cpp
   haff.cpp

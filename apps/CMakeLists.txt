@@ -11,9 +11,15 @@ add_executable(grainflow
   analyze_stress.cpp
   analyze_profiles.cpp
   onset_study.cpp
+  render_scalars.cpp
 )
 target_link_libraries(grainflow PRIVATE grainflow_engine grainflow_analysis)
 if(TARGET grainflow_render)
   target_link_libraries(grainflow PRIVATE grainflow_render)
   target_compile_definitions(grainflow PRIVATE GRAINFLOW_HAVE_RENDER=1)
+endif()
+if(TARGET grainflow_reproduce)
+  target_sources(grainflow PRIVATE command_reproduce.cpp)
+  target_link_libraries(grainflow PRIVATE grainflow_reproduce)
+  target_compile_definitions(grainflow PRIVATE GRAINFLOW_HAVE_REPRODUCE=1)
 endif()

@@ -36,6 +36,8 @@ FrameDiagnostics diagnose_frame(const Frame& frame, const FrameDiagnosticsOption
   d.solid_fraction_max = analysis::solid_fraction(frame.dimension, max, frame.diameter);
 
   d.clusters = analysis::detect_clusters(frame, field, options.clusters);
+  d.dense_solid_fraction =
+      analysis::solid_fraction(frame.dimension, d.clusters.count_threshold / field.cell_volume, frame.diameter);
   std::size_t in_clusters = 0;
   for (std::size_t p : d.clusters.particles_per_cluster) in_clusters += p;
   d.clustered_fraction = static_cast<double>(in_clusters) / static_cast<double>(frame.size());
@@ -48,6 +50,12 @@ FrameDiagnostics diagnose_frame(const Frame& frame, const FrameDiagnosticsOption
   d.flow_energy_fraction = analysis::flow_energy_fraction(frame, options.field);
   d.flow_energy_noise = static_cast<double>(occupied) / static_cast<double>(frame.size());
   return d;
+}
+
+std::optional<std::size_t> first_sustained_exceedance(const std::vector<double>& values, double threshold) {
+  for (std::size_t i = 0; i + 1 < values.size(); ++i)
+    if (values[i] > threshold && values[i + 1] > threshold) return i;
+  return std::nullopt;
 }
 
 Table make_frame_table(const std::string& name) {
@@ -66,6 +74,7 @@ Table make_frame_table(const std::string& name) {
   t.add_column("inhomogeneity_index", "1", "Var(N_c)/Var_hom (1 = homogeneous at this cell size)");
   t.add_column("inhomogeneity_index_bulk", "1", "Var(N_c)/(S(0)<N_c>)");
   t.add_column("count_threshold", "1", "particles per cell above which a cell is dense");
+  t.add_column("dense_solid_fraction", "1", "the same as a cell solid fraction");
   t.add_column("cluster_count", "1", "connected dense regions (>= 2 cells)");
   t.add_column("largest_cluster_fraction", "1", "particles in the largest cluster / N");
   t.add_column("clustered_fraction", "1", "particles in any cluster / N");
@@ -82,6 +91,7 @@ void add_frame_row(Table& table, std::size_t frame_index, const FrameDiagnostics
   table.add_row({static_cast<double>(frame_index), d.time, d.tau, d.temperature, static_cast<double>(d.cell_count),
                  d.cell_side, d.density_mean, d.density_std, d.density_max, d.solid_fraction_max,
                  d.clusters.inhomogeneity_index, d.clusters.inhomogeneity_index_bulk, d.clusters.count_threshold,
+                 d.dense_solid_fraction,
                  static_cast<double>(d.clusters.cluster_count), d.clusters.largest_cluster_fraction,
                  d.clustered_fraction, d.modes.mean_relative_energy, d.transverse_energy_max, d.structure.mean,
                  d.structure_factor_max, d.flow_energy_fraction, d.flow_energy_noise});

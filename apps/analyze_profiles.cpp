@@ -5,40 +5,33 @@
 #include <limits>
 #include <stdexcept>
 
-#include "analysis/profiles.h"
 #include "analysis/statistics.h"
-#include "engine/h5_file.h"
 #include "engine/run_file_schema.h"
 
 namespace grainflow::cli {
 namespace {
 
-/// Names of the links directly under `group`.
-std::vector<std::string> children(hid_t group) {
-  H5G_info_t info;
-  if (H5Gget_info(group, &info) < 0) throw h5::Error("cannot list " + std::string(strips_group));
-  std::vector<std::string> names;
-  for (hsize_t i = 0; i < info.nlinks; ++i) {
-    const ssize_t size = H5Lget_name_by_idx(group, ".", H5_INDEX_NAME, H5_ITER_INC, i, nullptr, 0, H5P_DEFAULT);
-    if (size <= 0) continue;
-    std::string name(static_cast<std::size_t>(size) + 1, '\0');
-    H5Lget_name_by_idx(group, ".", H5_INDEX_NAME, H5_ITER_INC, i, name.data(), name.size(), H5P_DEFAULT);
-    name.resize(static_cast<std::size_t>(size));
-    names.push_back(name);
+constexpr double nan = std::numeric_limits<double>::quiet_NaN();
+
+double parameter_number(const RunFileReader& run, const std::string& name) {
+  const std::string text = run.parameter(name);
+  try {
+    return std::stod(text);
+  } catch (const std::exception&) {
+    throw RunFileError("'" + run.path() + "': parameter " + name + " = '" + text + "' is not a number");
   }
-  return names;
 }
 
-/// Steady-part start of a series by MSER-5, leaving at least 2 × blocks samples.
-std::size_t steady_start(const std::vector<double>& series, std::size_t blocks) {
-  if (series.size() < 2 * blocks) throw std::invalid_argument("too few samples for " + std::to_string(blocks) + " blocks");
-  std::size_t start = series.size() >= 2 * analysis::mser_batch_size ? analysis::mser_transient_end(series).truncation_index : 0;
-  return std::min(start, series.size() - 2 * blocks);
+void add_zero(Summary& s, const std::string& name, const std::optional<analysis::ZeroCrossing>& z,
+              const std::string& what) {
+  s.add(name, z ? z->position : nan, "sigma", what + " (nan: none in the bulk)");
+  s.add(name + "_error", z ? z->standard_error : nan, "sigma", "");
 }
 
 }  // namespace
 
-ProfileAnalysis analyze_profiles(const RunFileReader& run, std::size_t block_count) {
+ProfileAnalysis analyze_profiles(const RunFileReader& run, const analysis::ConductionOptions& options,
+                                 std::size_t block_count) {
   const RunConfig& c = run.config();
   if (c.geometry != Geometry::conduction)
     throw std::invalid_argument("profiles needs a conduction run; '" + run.path() + "' is a " + to_string(c.geometry) +
@@ -47,10 +40,12 @@ ProfileAnalysis analyze_profiles(const RunFileReader& run, std::size_t block_cou
   Summary& s = a.summary;
   s.add("dimension", c.dimension, "1", "D");
   s.add("packing_fraction", c.packing_fraction, "1", "mean phi");
+  s.add("restitution", c.restitution, "1", "e");
   s.add("cold_temperature", c.cold_temperature, run_file::energy_unit, "T_c at x = 0");
   s.add("hot_temperature", c.hot_temperature, run_file::energy_unit, "T_h at x = L_x");
   s.add("external_force", c.external_force, "T_ref/sigma", "F_x per particle");
 
+  const std::string heat_unit = run_file::strips::heat_flux_unit;
   if (run.has_observable("wall_heat_flux")) {
     const ObservableSeries q = run.observable("wall_heat_flux");
     if (q.components == 2 && q.rows() > 2 * block_count + 1) {
@@ -59,126 +54,130 @@ ProfileAnalysis analyze_profiles(const RunFileReader& run, std::size_t block_cou
         cold.push_back(q.at(r, 0));
         hot.push_back(q.at(r, 1));
       }
-      const std::size_t start = steady_start(cold, block_count);
+      std::size_t start = analysis::mser_transient_end(cold).truncation_index;
+      start = std::min(start, cold.size() - 2 * block_count);
       const auto avg = [&](const std::vector<double>& v) {
         return analysis::block_average(std::vector<double>(v.begin() + static_cast<std::ptrdiff_t>(start), v.end()),
                                        block_count);
       };
       const auto bc = avg(cold), bh = avg(hot);
-      const std::string unit = "T_ref/(sigma^(D-1)*sigma*sqrt(m/T_ref))";
-      s.add("wall_heat_flux_cold_mean", bc.mean, unit, "heat flux through the wall at x = 0, steady block average");
-      s.add("wall_heat_flux_cold_error", bc.standard_error, unit, "");
-      s.add("wall_heat_flux_hot_mean", bh.mean, unit, "heat flux through the wall at x = L_x");
-      s.add("wall_heat_flux_hot_error", bh.standard_error, unit, "");
-      s.add("wall_flux_steady_from_row", static_cast<double>(start + 1), "1", "first sample averaged (MSER-5)");
+      s.add("wall_heat_flux_cold_mean", bc.mean, heat_unit, "energy flux through the wall at x = 0 (steady mean)");
+      s.add("wall_heat_flux_cold_error", bc.standard_error, heat_unit, "block-average standard error");
+      s.add("wall_heat_flux_hot_mean", bh.mean, heat_unit, "energy flux through the wall at x = L_x");
+      s.add("wall_heat_flux_hot_error", bh.standard_error, heat_unit, "block-average standard error");
     }
   }
 
-  h5::QuietErrors quiet;
-  h5::Handle file;
-  try {
-    file = h5::open_file_read(run.path());
-  } catch (const h5::Error& e) {
-    throw RunFileError(e.what());
-  }
-  a.has_strips = h5::exists(file.id(), strips_group);
-  s.add("has_strip_profiles", a.has_strips ? 1.0 : 0.0, "1", std::string("1 if the run file has ") + strips_group);
+  namespace st = run_file::strips;
+  a.has_strips = run.has_observable(st::number_density);
+  s.add("has_strip_profiles", a.has_strips ? 1.0 : 0.0, "1", "1 if the run file has /observables/strips");
   if (!a.has_strips) {
-    a.notes.push_back("this run file has no strip profiles (" + std::string(strips_group) +
-                      " is missing): only the wall heat fluxes are reported");
+    a.notes.push_back("this run file has no strip profiles (/observables/strips is missing; it was written by a "
+                      "grainflow without the strip observer): only the wall heat fluxes are reported");
     return a;
   }
-  try {
-    h5::Handle group = h5::open_group(file.id(), strips_group);
-    std::size_t strips = 0;
-    struct Element {
-      std::string name;
-      std::size_t components;
-      std::vector<double> mean, error;  // strip-major × components
-      std::string unit;
-    };
-    std::vector<Element> elements;
-    for (const std::string& name : children(group.id())) {
-      const std::string value = std::string(strips_group) + "/" + name + "/value";
-      if (!h5::exists(file.id(), value)) continue;
-      const auto shape = h5::dataset_shape(file.id(), value);
-      if (shape.size() < 2 || shape[0] < 1) continue;
-      const std::size_t rows = shape[0], count = shape[1];
-      const std::size_t comps = shape.size() > 2 ? shape[2] : 1;
-      if (strips == 0) strips = count;
-      if (count != strips) {
-        a.notes.push_back("strip element " + name + " has " + std::to_string(count) + " strips, not " +
-                          std::to_string(strips) + ": skipped");
-        continue;
-      }
-      const std::vector<double> v = h5::read_doubles(file.id(), value);
-      std::vector<double> strip_mean(rows, 0.0);
-      for (std::size_t r = 0; r < rows; ++r)
-        for (std::size_t k = 0; k < count; ++k) strip_mean[r] += v[(r * count + k) * comps] / static_cast<double>(count);
-      const std::size_t start = steady_start(strip_mean, block_count);
-      Element e{name, comps, std::vector<double>(count * comps), std::vector<double>(count * comps), ""};
-      for (std::size_t k = 0; k < count; ++k)
-        for (std::size_t m = 0; m < comps; ++m) {
-          std::vector<double> series;
-          for (std::size_t r = start; r < rows; ++r) series.push_back(v[(r * count + k) * comps + m]);
-          const auto b = analysis::block_average(series, block_count);
-          e.mean[k * comps + m] = b.mean;
-          e.error[k * comps + m] = b.standard_error;
-        }
-      h5::Handle set(H5Dopen2(file.id(), value.c_str(), H5P_DEFAULT), H5Dclose, "open " + value);
-      if (H5Aexists(set.id(), "unit") > 0) e.unit = h5::read_string_attribute(set.id(), "unit");
-      elements.push_back(std::move(e));
-    }
-    if (elements.empty() || strips == 0) {
-      a.has_strips = false;
-      a.notes.push_back(std::string(strips_group) + " holds no readable strip elements");
-      return a;
-    }
-    double length = 0.0;
-    try {
-      length = std::stod(run.parameter("box.x"));
-    } catch (const std::exception&) {
-      length = static_cast<double>(strips);  // no box recorded: strip index as position
-    }
-    Table& t = a.profiles;
-    t.add_column("strip", "1", "strip index from the cold wall");
-    t.add_column("x", "sigma", "strip centre");
-    for (const Element& e : elements)
-      for (std::size_t m = 0; m < e.components; ++m) {
-        const std::string base = e.components > 1 ? e.name + "_" + std::to_string(m) : e.name;
-        t.add_column(base, e.unit.empty() ? "see run file" : e.unit, "time average over the steady part");
-        t.add_column(base + "_error", e.unit.empty() ? "see run file" : e.unit, "block-average standard error");
-      }
-    const Element* density = nullptr;
-    for (const Element& e : elements)
-      if (e.name == "number_density" || e.name == "density") density = &e;
-    std::vector<double> x(strips);
-    for (std::size_t k = 0; k < strips; ++k) x[k] = (static_cast<double>(k) + 0.5) * length / static_cast<double>(strips);
-    std::vector<bool> bulk;
-    if (density) {
-      t.add_column("bulk", "1", "1 outside the Knudsen layers (2.5 local mean free paths from each wall)");
-      bool positive = true;
-      for (std::size_t k = 0; k < strips; ++k) positive = positive && density->mean[k * density->components] > 0.0;
-      if (positive) {
-        std::vector<double> nd(strips);
-        for (std::size_t k = 0; k < strips; ++k) nd[k] = density->mean[k * density->components];
-        bulk = analysis::knudsen_bulk_mask(x, analysis::local_mean_free_path(c.dimension, nd), 0.0, length);
-      }
-    }
-    for (std::size_t k = 0; k < strips; ++k) {
-      std::vector<double> row{static_cast<double>(k), x[k]};
-      for (const Element& e : elements)
-        for (std::size_t m = 0; m < e.components; ++m) {
-          row.push_back(e.mean[k * e.components + m]);
-          row.push_back(e.error[k * e.components + m]);
-        }
-      if (density) row.push_back(bulk.empty() ? std::numeric_limits<double>::quiet_NaN() : (bulk[k] ? 1.0 : 0.0));
-      t.add_row(row);
-    }
-    s.add("strips", static_cast<double>(strips), "1", "strips between the walls");
-  } catch (const h5::Error& e) {
-    throw RunFileError("'" + run.path() + "': " + strips_group + ": " + e.what());
+
+  analysis::StripSeries series;
+  series.dimension = c.dimension;
+  series.restitution = c.restitution;
+  series.force = c.external_force;
+  series.origin = parameter_number(run, "strips.origin");
+  series.width = parameter_number(run, "strips.width");
+  const ObservableSeries tau = run.observable(run_file::observable::collisions_per_particle);
+  const ObservableSeries n = run.observable(st::number_density);
+  std::size_t rows = std::min(tau.rows(), n.rows());
+  std::vector<ObservableSeries> parts;
+  for (const char* name : {st::temperature, st::dissipation_rate, st::force_work, st::heat_flux_kinetic,
+                           st::heat_flux_collisional, st::pressure_xx_kinetic, st::pressure_xx_collisional}) {
+    if (!run.has_observable(name)) throw RunFileError("'" + run.path() + "' has no observable /observables/" + name);
+    parts.push_back(run.observable(name));
+    rows = std::min(rows, parts.back().rows());
   }
+  series.strips = n.components;
+  const auto take = [&](const ObservableSeries& o) {
+    return std::vector<double>(o.value.begin(), o.value.begin() + static_cast<std::ptrdiff_t>(rows * o.components));
+  };
+  series.tau.assign(tau.value.begin(), tau.value.begin() + static_cast<std::ptrdiff_t>(rows));
+  series.number_density = take(n);
+  series.temperature = take(parts[0]);
+  series.dissipation_rate = take(parts[1]);
+  series.force_work = take(parts[2]);
+  series.heat_flux_kinetic = take(parts[3]);
+  series.heat_flux_collisional = take(parts[4]);
+  series.pressure_xx_kinetic = take(parts[5]);
+  series.pressure_xx_collisional = take(parts[6]);
+  const analysis::ConductionProfiles p = analysis::analyse_conduction(series, options);
+
+  const bool gd99 = !p.conductivity_gd99.empty();
+  const std::string kappa_unit = "sqrt(T_ref/m)/sigma^(D-2)";  // q / (dT/dx)
+  const std::string mu_unit = "T_ref*sqrt(T_ref/m)*sigma^2";   // q / (dn/dx)
+  Table& t = a.profiles;
+  const std::string time_unit = run_file::time_unit;
+  t.add_column("x", "sigma", "strip centre (wall at x = 0)");
+  t.add_column("n", st::density_unit, "number density");
+  t.add_column("n_error", st::density_unit, "block-average standard error");
+  t.add_column("T", run_file::energy_unit, "temperature");
+  t.add_column("T_error", run_file::energy_unit, "");
+  t.add_column("q", heat_unit, "heat flux q_x at the strip centre (mean of its edge planes)");
+  t.add_column("q_error", heat_unit, "");
+  t.add_column("dissipation_rate", "T_ref/(sigma^D*" + time_unit + ")", "collisional loss per volume");
+  t.add_column("force_work", "T_ref/(sigma^D*" + time_unit + ")", "work of the body force per volume");
+  t.add_column("dT_dx", "T_ref/sigma", "central difference");
+  t.add_column("dT_dx_error", "T_ref/sigma", "");
+  t.add_column("dn_dx", "sigma^-(D+1)", "central difference");
+  t.add_column("dn_dx_error", "sigma^-(D+1)", "");
+  t.add_column("mean_free_path", "sigma", "local Enskog mean free path");
+  t.add_column("bulk", "1", "1 outside the Knudsen layers");
+  t.add_column("q_navier_stokes", heat_unit, "-kappa dT/dx - mu dn/dx, GD99 at the local n, T (3D; nan in 2D)");
+  t.add_column("q_navier_stokes_error", heat_unit, "");
+  t.add_column("kappa_gd99", kappa_unit, "GD99 thermal conductivity (3D)");
+  t.add_column("mu_gd99", mu_unit, "GD99 diffusive heat coefficient (3D)");
+  for (std::size_t k = 0; k < p.number_density.value.size(); ++k) {
+    t.add_row({p.number_density.position[k], p.number_density.value[k], p.number_density.standard_error[k],
+               p.temperature.value[k], p.temperature.standard_error[k], p.heat_flux.value[k],
+               p.heat_flux.standard_error[k], p.dissipation_rate.value[k], p.force_work.value[k],
+               p.temperature_gradient.value[k], p.temperature_gradient.standard_error[k], p.density_gradient.value[k],
+               p.density_gradient.standard_error[k], p.mean_free_path[k], p.bulk[k] ? 1.0 : 0.0,
+               gd99 ? p.heat_flux_navier_stokes.value[k] : nan, gd99 ? p.heat_flux_navier_stokes.standard_error[k] : nan,
+               gd99 ? p.conductivity_gd99[k] : nan, gd99 ? p.diffusive_heat_gd99[k] : nan});
+  }
+  Table& pl = a.planes;
+  pl.add_column("x", "sigma", "strip edge (plane) position");
+  pl.add_column("P_xx", run_file::pressure_unit, "normal pressure by the method of planes");
+  pl.add_column("P_xx_error", run_file::pressure_unit, "");
+  for (std::size_t k = 0; k < p.pressure_xx.value.size(); ++k)
+    pl.add_row({p.pressure_xx.position[k], p.pressure_xx.value[k], p.pressure_xx.standard_error[k]});
+
+  s.add("strip_width", p.strip_width, "sigma", "width of the analysed strips (--coarsen x recorded width)");
+  s.add("strips", static_cast<double>(p.number_density.value.size()), "1", "");
+  s.add("steady_from_tau", p.steady_from_tau, "collisions per particle", "first sample averaged");
+  s.add("steady_samples", static_cast<double>(p.samples), "1", "sample intervals averaged");
+  s.add("pressure_nonuniformity", p.pressure_nonuniformity, "1", "max |P_xx - F N(x)/A - mean|/mean (exact: 0)");
+  s.add("momentum_balance_error", p.momentum_balance_error, "1", "max |dP_xx - F n w|/mean P_xx");
+  s.add("energy_balance_error", p.energy_balance_error, "1", "max |dq - (W - Gamma) w| / max |Gamma w|");
+  s.add("total_energy_balance_error", p.total_energy_balance_error, "1", "");
+  s.add("resolution_change", p.resolution_change, "1", "max relative change of n, T between w and w/2 (bulk)");
+  add_zero(s, "temperature_minimum_x", p.temperature_minimum, "dT/dx = 0");
+  add_zero(s, "density_extremum_x", p.density_extremum, "dn/dx = 0");
+  add_zero(s, "heat_flux_zero_x", p.heat_flux_zero, "q = 0");
+  const auto& f = p.flux_laws;
+  s.add("fourier_conductivity", f.fourier.conductivity, kappa_unit, "k of q = -k dT/dx over the bulk");
+  s.add("fourier_conductivity_error", f.fourier.conductivity_error, kappa_unit, "");
+  s.add("two_coefficient_conductivity", f.two_coefficient.conductivity, kappa_unit, "k of q = -k dT/dx - mu dn/dx");
+  s.add("two_coefficient_conductivity_error", f.two_coefficient.conductivity_error, kappa_unit, "");
+  s.add("two_coefficient_diffusive_heat", f.two_coefficient.diffusive_heat, mu_unit, "mu");
+  s.add("two_coefficient_diffusive_heat_error", f.two_coefficient.diffusive_heat_error, mu_unit, "");
+  s.add("two_coefficient_condition_number", f.two_coefficient.condition_number, "1", "> 10: k and mu not separable");
+  s.add("akaike_difference", f.akaike_difference, "1", "AIC(two) - AIC(Fourier); < -2 supports the mu term");
+  const auto& mu = p.mu_at_zero_temperature_gradient;
+  const auto& k0 = p.k_at_zero_density_gradient;
+  s.add("mu_at_zero_temperature_gradient", mu ? mu->value : nan, mu_unit, "-q/(dn/dx) where dT/dx = 0");
+  s.add("mu_at_zero_temperature_gradient_error", mu ? mu->standard_error : nan, mu_unit, "");
+  s.add("k_at_zero_density_gradient", k0 ? k0->value : nan, kappa_unit, "-q/(dT/dx) where dn/dx = 0");
+  s.add("k_at_zero_density_gradient_error", k0 ? k0->standard_error : nan, kappa_unit, "");
+  s.add("navier_stokes_bulk_error", gd99 ? p.navier_stokes_bulk_error : nan, "1", "rms |q - q_NS|/rms |q| (bulk, 3D)");
+  s.add("navier_stokes_layer_error", gd99 ? p.navier_stokes_layer_error : nan, "1", "same in the Knudsen layers");
+  if (!gd99) a.notes.push_back("the GD99 Navier–Stokes heat flux is 3D only: no q_NS for disks");
   return a;
 }
 

@@ -48,9 +48,13 @@ group /results/<analysis>, replacing an earlier group of that name; the run file
              4/pi (2D). stress_summary.csv: end of the transient (MSER-5 on P_xy for shear, on
              p/(nT) for cooling, on p for conduction), block averages and errors of every column,
              and the GD99 and Lun steady-shear predictions (3D shear) or Enskog p/(nT) (cooling).
-  profiles   conduction runs: profiles.csv (strip, x, time average and error of every element of
-             /observables/strips, bulk mask outside the Knudsen layers) and profiles_summary.csv
-             (wall heat fluxes). Run files without /observables/strips are reported as such.)";
+  profiles   conduction runs (analysis analyse_conduction): profiles.csv per strip: x, n, n_error,
+             T, T_error, q, q_error, dissipation_rate, force_work, dT_dx(_error), dn_dx(_error),
+             mean_free_path, bulk (outside the Knudsen layers), q_navier_stokes(_error), kappa_gd99,
+             mu_gd99 (GD99, 3D); planes.csv per strip edge: x, P_xx, P_xx_error.
+             profiles_summary.csv: steady window, momentum/energy balances, zeros of dT/dx, dn/dx
+             and q, Fourier and two-coefficient flux-law fits, point values of mu and k, NS error,
+             wall heat fluxes. A run file without /observables/strips is reported as such (exit 0).)";
 
 struct Parsed {
   std::string analysis, run_path, output;
@@ -58,6 +62,8 @@ struct Parsed {
   FrameDiagnosticsOptions frames;
   double vortex_threshold = default_vortex_threshold;
   std::size_t blocks = 10;
+  analysis::ConductionOptions conduction;
+  double steady_from = -1.0;
 };
 
 std::string default_output_directory(const std::string& run_path) {
@@ -146,6 +152,8 @@ int run_frames(const Parsed& p, const RunFileReader& run) {
   double first_cluster_tau = nan, first_vortex_tau = nan, max_largest = 0.0, max_inhomogeneity = 0.0;
   double max_transverse = 0.0, max_structure = 0.0, max_flow = 0.0;
   std::size_t max_clusters = 0;
+  std::vector<double> transverse_max;
+  double dense_solid_fraction = 0.0;
   for (std::size_t k = 0; k < run.frame_count(); ++k) {
     const Frame frame = run.frame(k);
     FrameDiagnostics d;
@@ -166,7 +174,8 @@ int run_frames(const Parsed& p, const RunFileReader& run) {
                      std::sqrt(ks[axis][0] * ks[axis][0] + ks[axis][1] * ks[axis][1] + ks[axis][2] * ks[axis][2]),
                      d.structure.per_axis[axis], d.modes.squared_amplitude[axis], d.modes.relative_energy[axis]});
     if (d.clusters.cluster_count > 0 && std::isnan(first_cluster_tau)) first_cluster_tau = d.tau;
-    if (d.transverse_energy_max > p.vortex_threshold && std::isnan(first_vortex_tau)) first_vortex_tau = d.tau;
+    transverse_max.push_back(d.transverse_energy_max);
+    dense_solid_fraction = std::max(dense_solid_fraction, d.dense_solid_fraction);
     max_clusters = std::max(max_clusters, d.clusters.cluster_count);
     max_largest = std::max(max_largest, d.clusters.largest_cluster_fraction);
     max_inhomogeneity = std::max(max_inhomogeneity, d.clusters.inhomogeneity_index);
@@ -174,6 +183,8 @@ int run_frames(const Parsed& p, const RunFileReader& run) {
     max_structure = std::max(max_structure, d.structure_factor_max);
     max_flow = std::max(max_flow, d.flow_energy_fraction);
   }
+  if (const auto k = first_sustained_exceedance(transverse_max, p.vortex_threshold))
+    first_vortex_tau = frames.columns[2].values[*k];
   Summary s;
   s.add("frames", static_cast<double>(run.frame_count()), "1", "snapshots analysed");
   s.add("cell_side_target", p.frames.field.cell_side, "sigma", "--cell-side");
@@ -181,7 +192,9 @@ int run_frames(const Parsed& p, const RunFileReader& run) {
   s.add("vortex_threshold", p.vortex_threshold, "1", "--vortex-threshold on the transverse relative energy");
   s.add("first_cluster_tau", first_cluster_tau, "collisions per particle", "first frame with a cluster (nan: none)");
   s.add("first_vortex_tau", first_vortex_tau, "collisions per particle",
-        "first frame whose transverse relative energy exceeds the vortex threshold (nan: none)");
+        "first of two successive frames whose transverse relative energy exceeds the vortex threshold (nan: none)");
+  s.add("dense_solid_fraction_max", dense_solid_fraction, "1",
+        "largest solid fraction a cell needed to count as dense (above ~0.55 clusters cannot be seen: enlarge cells)");
   s.add("max_cluster_count", static_cast<double>(max_clusters), "1", "");
   s.add("max_largest_cluster_fraction", max_largest, "1", "");
   s.add("max_inhomogeneity_index", max_inhomogeneity, "1", "");
@@ -196,7 +209,11 @@ int run_frames(const Parsed& p, const RunFileReader& run) {
   std::printf("%s analysis of %s: %zu frames, tau %s … %s\n", p.analysis.c_str(), p.run_path.c_str(), run.frame_count(),
               format_value(frames.columns[2].values.front()).c_str(), format_value(frames.columns[2].values.back()).c_str());
   if (std::isnan(first_cluster_tau))
-    std::printf("  clusters: none detected (largest inhomogeneity index %s)\n", format_value(max_inhomogeneity, 3).c_str());
+    std::printf("  clusters: none detected (largest inhomogeneity index %s; a %s-sigma cell is dense above solid "
+                "fraction %s%s)\n",
+                format_value(max_inhomogeneity, 3).c_str(), format_value(p.frames.field.cell_side, 3).c_str(),
+                format_value(dense_solid_fraction, 3).c_str(),
+                dense_solid_fraction > 0.55 ? ", near close packing: try a larger --cell-side" : "");
   else
     std::printf("  clusters: first at tau = %s; up to %zu clusters, largest holds %s of the particles\n",
                 format_value(first_cluster_tau).c_str(), max_clusters, format_value(max_largest, 3).c_str());
@@ -247,15 +264,43 @@ int run_stress(const Parsed& p, const RunFileReader& run) {
 }
 
 int run_profiles(const Parsed& p, const RunFileReader& run) {
-  const ProfileAnalysis a = analyze_profiles(run, p.blocks);
+  const ProfileAnalysis a = analyze_profiles(run, p.conduction, p.blocks);
   std::vector<const Table*> tables;
-  if (a.has_strips) tables.push_back(&a.profiles);
+  if (a.has_strips) {
+    tables.push_back(&a.profiles);
+    tables.push_back(&a.planes);
+  }
   write_outputs(p, tables, a.summary, "profiles_summary");
   std::printf("profiles analysis of %s (conduction, D = %d)\n", p.run_path.c_str(), run.config().dimension);
-  if (a.has_strips) std::printf("  %zu strips, %zu columns in profiles.csv\n", a.profiles.rows(), a.profiles.columns.size());
-  for (const auto& e : a.summary.entries)
-    if (e.name.rfind("wall_heat_flux_", 0) == 0 && e.name.find("_mean") != std::string::npos)
-      std::printf("  %s = %s\n", e.name.c_str(), format_value(e.value).c_str());
+  auto value = [&](const std::string& name) {
+    for (const auto& e : a.summary.entries)
+      if (e.name == name) return e.value;
+    return std::numeric_limits<double>::quiet_NaN();
+  };
+  if (a.has_strips) {
+    std::printf("  %zu strips of width %s, steady from tau = %s (%s samples)\n", a.profiles.rows(),
+                format_value(value("strip_width"), 3).c_str(), format_value(value("steady_from_tau")).c_str(),
+                format_value(value("steady_samples")).c_str());
+    std::printf("  balances: P_xx non-uniformity %s, energy %s (relative)\n",
+                format_value(value("pressure_nonuniformity"), 2).c_str(), format_value(value("energy_balance_error"), 2).c_str());
+    std::printf("  Fourier k = %s ± %s; two-coefficient k = %s ± %s, mu = %s ± %s (condition %s, dAIC %s)\n",
+                format_value(value("fourier_conductivity")).c_str(), format_value(value("fourier_conductivity_error"), 2).c_str(),
+                format_value(value("two_coefficient_conductivity")).c_str(),
+                format_value(value("two_coefficient_conductivity_error"), 2).c_str(),
+                format_value(value("two_coefficient_diffusive_heat")).c_str(),
+                format_value(value("two_coefficient_diffusive_heat_error"), 2).c_str(),
+                format_value(value("two_coefficient_condition_number"), 3).c_str(),
+                format_value(value("akaike_difference"), 3).c_str());
+    if (run.config().dimension == 3)
+      std::printf("  GD99 Navier-Stokes heat flux: rms relative error %s in the bulk, %s in the Knudsen layers\n",
+                  format_value(value("navier_stokes_bulk_error"), 3).c_str(),
+                  format_value(value("navier_stokes_layer_error"), 3).c_str());
+  }
+  if (!std::isnan(value("wall_heat_flux_cold_mean")))
+    std::printf("  wall heat flux: cold %s ± %s, hot %s ± %s\n", format_value(value("wall_heat_flux_cold_mean")).c_str(),
+                format_value(value("wall_heat_flux_cold_error"), 2).c_str(),
+                format_value(value("wall_heat_flux_hot_mean")).c_str(),
+                format_value(value("wall_heat_flux_hot_error"), 2).c_str());
   print_lines(a.notes);
   return exit_ok;
 }
@@ -278,14 +323,22 @@ int command_analyze(const std::vector<std::string>& args) {
       "persistence", po::value<double>(&p.haff.onset.persistence_span)->default_value(analysis::default_persistence_span),
       "haff: collisions per particle the deviation must persist")(
       "cell-side", po::value<double>(&p.frames.field.cell_side)->default_value(analysis::default_cell_side),
-      "clusters, fields: target cell side of the density field, sigma")(
+      "clusters, fields: target cell side of the density field, sigma (at phi >~ 0.3 a 2-sigma cell must be "
+      "nearly close-packed to count as dense; 4 sees clusters of phi ~ 0.4-0.5)")(
       "threshold-sigmas",
       po::value<double>(&p.frames.clusters.threshold_sigmas)->default_value(analysis::default_threshold_sigmas),
       "clusters, fields: dense-cell threshold in homogeneous-noise units")(
       "vortex-threshold", po::value<double>(&p.vortex_threshold)->default_value(default_vortex_threshold),
-      "clusters, fields: transverse-mode relative energy (noise = 1) that counts as a vortex")(
+      "clusters, fields: transverse-mode relative energy (noise = 1) that counts as a vortex when exceeded in two successive snapshots")(
       "blocks", po::value<std::size_t>(&p.blocks)->default_value(10),
-      "stress, profiles: blocks for the block-average errors (>= 2)");
+      "stress, profiles: blocks for the block-average errors (>= 2)")(
+      "coarsen", po::value<std::size_t>(&p.conduction.coarsen)->default_value(2),
+      "profiles: analysed strip = this many recorded strips (recorded at half conduction.strip_width)")(
+      "steady-from", po::value<double>(&p.conduction.steady_from_tau)->default_value(-1.0),
+      "profiles: first tau of the steady state (negative: MSER-5 on the total dissipation)")(
+      "knudsen-layer", po::value<double>(&p.conduction.knudsen_layer_mean_free_paths)
+                           ->default_value(analysis::default_knudsen_layer_mean_free_paths),
+      "profiles: Knudsen-layer width in local mean free paths");
   po::options_description hidden;
   hidden.add_options()("analysis", po::value<std::string>(&p.analysis))("run", po::value<std::string>(&p.run_path));
   po::options_description all;

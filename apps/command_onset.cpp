@@ -28,7 +28,8 @@ homogeneous state, beside the kinetic-theory critical sizes (physics.md §3):
     (noise level 1) above --vortex-threshold in two successive snapshots; its growth rate
     d ln E/d tau fitted from tau = 10 until E > 0.05 N, against 2 s_perp zeta0/omega of linear
     theory;
-  - clusters: dense cells of the 2-sigma density field (> 4 noise sigmas), >= 2 connected.
+  - clusters: dense cells of the density field (--cell-side, default 4 sigma: smaller cells would
+    have to be close-packed to count), > 4 homogeneous-noise sigmas, >= 2 face-connected.
 A size counts as homogeneous when more than half of its seeds show none of the three.
 Kinetic-theory critical lengths L_c (GD99 + Carnahan-Starling, 3D only) for the vortex and the
 cluster mode, and N_c = phi L_c^3/(pi/6).
@@ -137,6 +138,8 @@ int command_onset(const std::vector<std::string>& args) {
       "Haff onset threshold delta on ln T - fit")(
       "vortex-threshold", po::value<double>(&o.vortex_threshold)->default_value(default_vortex_threshold),
       "transverse-mode relative energy (noise = 1) that counts as a vortex")(
+      "cell-side", po::value<double>(&o.frames.field.cell_side)->default_value(default_onset_cell_side),
+      "cell side of the density field for the cluster diagnostic, sigma")(
       "tc-time", po::value<double>(&o.tc_time)->default_value(0.0), "TC-model contact duration (0: off), for low e")(
       "keep-runs", po::bool_switch(&o.keep_runs), "keep the run files in DIR/runs/");
   po::variables_map vm;
@@ -163,9 +166,9 @@ int command_onset(const std::vector<std::string>& args) {
     report_error("onset: --restitution must be < 1: elastic spheres do not cool");
     return exit_bad_input;
   }
-  if (!(o.snapshot_interval > 0.0) || !(o.haff.fit_max > o.haff.fit_min) || !(o.haff.onset.threshold > 0.0) ||
+  if (!(o.frames.field.cell_side > 0.0) || !(o.snapshot_interval > 0.0) || !(o.haff.fit_max > o.haff.fit_min) || !(o.haff.onset.threshold > 0.0) ||
       !(o.collisions_per_particle > o.haff.fit_max)) {
-    report_error("onset: need --snapshot-interval > 0, --fit-max > --fit-min, --threshold > 0 and "
+    report_error("onset: need --cell-side > 0, --snapshot-interval > 0, --fit-max > --fit-min, --threshold > 0 and "
                  "--collisions-per-particle > --fit-max");
     return exit_bad_input;
   }
@@ -335,19 +338,7 @@ int command_onset(const std::vector<std::string>& args) {
   s.add("smallest_inhomogeneous_box_length", first_inhomogeneous ? rows[*first_inhomogeneous].length : nan, "sigma", "");
   s.add("failed_runs", static_cast<double>(failures), "1", "");
 
-  try {
-    const std::string a = write_csv(per_size, o.output_directory);
-    const std::string b = write_csv(per_run, o.output_directory);
-    const std::string c = write_summary_csv(s, o.output_directory, "onset_summary");
-    const std::string h5 = o.output_directory + "/results.h5";
-    write_results_hdf5(h5, "onset", {&per_size, &per_run}, s, {{"analysis", "onset"}, {"grainflow_version", GRAINFLOW_VERSION}});
-    std::printf("wrote: %s %s %s %s (group /results/onset)\n", a.c_str(), b.c_str(), c.c_str(), h5.c_str());
-  } catch (const OutputError& e) {
-    report_error(e.what());
-    return exit_bad_input;
-  }
-
-  std::printf("\nonset diagnostic: D = %d, phi = %g, e = %g, %d seeds, %g collisions per particle, Haff fit on tau in "
+  std::printf("onset diagnostic: D = %d, phi = %g, e = %g, %d seeds, %g collisions per particle, Haff fit on tau in "
               "[%g, %g]\n",
               o.dimension, o.packing_fraction, o.restitution, o.seeds, o.collisions_per_particle, o.haff.fit_min,
               o.haff.fit_max);
@@ -387,6 +378,18 @@ int command_onset(const std::vector<std::string>& args) {
                 rows[*first_inhomogeneous].length);
   else
     std::printf("; every size stayed homogeneous\n");
+  try {
+    const std::string a = write_csv(per_size, o.output_directory);
+    const std::string b = write_csv(per_run, o.output_directory);
+    const std::string c = write_summary_csv(s, o.output_directory, "onset_summary");
+    const std::string h5 = o.output_directory + "/results.h5";
+    write_results_hdf5(h5, "onset", {&per_size, &per_run}, s, {{"analysis", "onset"}, {"grainflow_version", GRAINFLOW_VERSION}});
+    std::printf("\nwrote: %s %s %s %s (group /results/onset)\n", a.c_str(), b.c_str(), c.c_str(), h5.c_str());
+  } catch (const OutputError& e) {
+    report_error(e.what());
+    return exit_bad_input;
+  }
+
   if (failures > 0) {
     report_error("onset: " + std::to_string(failures) + " run(s) failed (see onset_runs.csv and the lines above)");
     return exit_failure;

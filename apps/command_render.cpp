@@ -1,11 +1,294 @@
-// grainflow render (being written).
+// grainflow render RUN.h5 [--frame K | --all] [--color-by ...] [--size WxH] [--gl ...] [--camera ...] -o OUT
+#include <boost/program_options.hpp>
+#include <unistd.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <optional>
+#include <sstream>
+
+#include "apps/analyze_output.h"
 #include "apps/commands.h"
+#include "apps/render_scalars.h"
+#include "engine/run_file_reader.h"
+
+#ifdef GRAINFLOW_HAVE_RENDER
+#include "render/gl_backend.h"
+#include "render/offscreen_window.h"
+#include "render/particle_renderer.h"
+#include "render/vtk_xml_export.h"
+#endif
+
+namespace po = boost::program_options;
+namespace fs = std::filesystem;
 
 namespace grainflow::cli {
+namespace {
 
-int command_render(const std::vector<std::string>& /*args*/) {
-  report_error("render: not available in this build yet");
+const char* const render_help = R"(Renders particle snapshots of a run file off-screen (no display needed): 3D spheres as
+impostors with the box outline, 2D disks seen from above, coloured by
+  density  solid fraction of the particle's cell in the coarse-grained density field (--cell-side)
+  cluster  cluster id from the density field (grey: in no cluster; as `grainflow analyze clusters`)
+  speed    |c|, c the peculiar velocity (the Lees-Edwards streaming velocity removed for shear runs)
+  energy   1/2 m |c|^2
+with a colour bar (sequential maps: viridis over the frame's range, or --range MIN,MAX for a fixed
+scale across a sequence).
+
+Output: one frame (--frame K, default the last one): OUT is the PNG path (parent folders are
+created). --all: OUT is a directory that receives frame_0000.png, frame_0001.png, ...
+--vtk adds VTK XML PolyData for ParaView/OVITO: OUT's stem + .vtp and .pvd for one frame,
+DIR/frame_NNNN.vtp and DIR/frames.pvd for --all; every .vtp carries the point arrays velocity,
+radius, local_solid_fraction, cluster_id, speed and kinetic_energy. --no-png skips the PNGs.)";
+
+struct Size {
+  int width = 1600, height = 1200;
+};
+
+Size parse_size(const std::string& text) {
+  Size s;
+  char x = 0, extra = 0;
+  std::istringstream in(text);
+  if (!(in >> s.width >> x >> s.height) || (x != 'x' && x != 'X') || (in >> extra))
+    throw std::invalid_argument("--size must be WIDTHxHEIGHT, e.g. 1600x1200, got '" + text + "'");
+  if (s.width < 16 || s.height < 16 || s.width > 16384 || s.height > 16384)
+    throw std::invalid_argument("--size: width and height must lie in 16 … 16384, got '" + text + "'");
+  return s;
+}
+
+std::pair<double, double> parse_range(const std::string& text) {
+  const auto comma = text.find(',');
+  if (comma == std::string::npos) throw std::invalid_argument("--range must be MIN,MAX, got '" + text + "'");
+  double lo = 0.0, hi = 0.0;
+  try {
+    lo = std::stod(text.substr(0, comma));
+    hi = std::stod(text.substr(comma + 1));
+  } catch (const std::exception&) {
+    throw std::invalid_argument("--range must be MIN,MAX with numbers, got '" + text + "'");
+  }
+  if (!(lo < hi)) throw std::invalid_argument("--range: MIN must be < MAX, got '" + text + "'");
+  return {lo, hi};
+}
+
+std::string frame_name(std::size_t k) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "frame_%04zu", k);
+  return buffer;
+}
+
+}  // namespace
+
+int command_render(const std::vector<std::string>& args) {
+  std::string run_path, output, color_text = "density", size_text = "1600x1200", gl_text = "osmesa",
+                                camera_text = "iso", range_text;
+  std::size_t frame_index = 0;
+  int dpi = 144;
+  bool all = false, vtk = false, no_png = false;
+  analysis::DensityFieldOptions field;
+  po::options_description opts("grainflow render RUN.h5 [--frame K | --all] [options] -o OUT\n\noptions");
+  opts.add_options()("help,h", "show this help")(
+      "output,o", po::value<std::string>(&output), "PNG path (one frame) or directory (--all); required")(
+      "frame", po::value<std::size_t>(&frame_index), "frame K to render, 0-based (default: the last frame)")(
+      "all", po::bool_switch(&all), "render every frame into the directory OUT")(
+      "color-by", po::value<std::string>(&color_text)->default_value(color_text), "density | cluster | speed | energy")(
+      "size", po::value<std::string>(&size_text)->default_value(size_text), "image size WIDTHxHEIGHT in pixels")(
+      "dpi", po::value<int>(&dpi)->default_value(dpi), "font scaling of title and colour bar")(
+      "gl", po::value<std::string>(&gl_text)->default_value(gl_text),
+      "off-screen OpenGL: osmesa (Mesa software) or egl (EGL surfaceless)")(
+      "camera", po::value<std::string>(&camera_text)->default_value(camera_text),
+      "3D view: iso (perspective), front (along +y), top (along -z); 2D is always seen from above")(
+      "range", po::value<std::string>(&range_text), "fixed colour range MIN,MAX (sequential maps)")(
+      "cell-side", po::value<double>(&field.cell_side)->default_value(analysis::default_cell_side),
+      "cell side of the density field for density and cluster colouring, sigma")(
+      "vtk", po::bool_switch(&vtk), "also write VTK XML (.vtp per frame and a .pvd)")(
+      "no-png", po::bool_switch(&no_png), "do not write PNGs (use with --vtk)");
+  po::options_description hidden;
+  hidden.add_options()("run", po::value<std::string>(&run_path));
+  po::options_description every;
+  every.add(opts).add(hidden);
+  po::positional_options_description positional;
+  positional.add("run", 1);
+  po::variables_map vm;
+  ColorBy color_by = ColorBy::density;
+  Size size;
+  std::optional<std::pair<double, double>> range;
+  try {
+    po::store(po::command_line_parser(args).options(every).positional(positional).run(), vm);
+    po::notify(vm);
+    if (vm.count("help")) {
+      std::cout << opts << "\n" << render_help << "\n";
+      return exit_ok;
+    }
+    color_by = parse_color_by(color_text);
+    size = parse_size(size_text);
+    if (!range_text.empty()) range = parse_range(range_text);
+    if (!(field.cell_side > 0.0)) throw std::invalid_argument("--cell-side must be > 0");
+    if (dpi < 36 || dpi > 1200) throw std::invalid_argument("--dpi must lie in 36 … 1200");
+  } catch (const po::error& e) {
+    report_error(std::string("render: ") + e.what() + " (see grainflow render --help)");
+    return exit_bad_input;
+  } catch (const std::invalid_argument& e) {
+    report_error(std::string("render: ") + e.what());
+    return exit_bad_input;
+  }
+  if (run_path.empty()) {
+    report_error("render: missing the run file (grainflow render RUN.h5 -o OUT)");
+    return exit_bad_input;
+  }
+  if (output.empty()) {
+    report_error("render: missing -o OUT (a PNG path, or a directory with --all)");
+    return exit_bad_input;
+  }
+  if (all && vm.count("frame")) {
+    report_error("render: --frame and --all exclude each other");
+    return exit_bad_input;
+  }
+  if (no_png && !vtk) {
+    report_error("render: --no-png without --vtk would write nothing");
+    return exit_bad_input;
+  }
+#ifndef GRAINFLOW_HAVE_RENDER
+  (void)dpi;
+  (void)size;
+  (void)range;
+  (void)color_by;
+  report_error("render: this grainflow was built without the renderer (GRAINFLOW_BUILD_RENDER=OFF or VTK missing)");
   return exit_failure;
+#else
+  render::GlBackend backend = render::GlBackend::osmesa;
+  render::CameraPreset camera = render::CameraPreset::iso;
+  try {
+    backend = render::parse_gl_backend(gl_text);
+    if (camera_text == "iso") camera = render::CameraPreset::iso;
+    else if (camera_text == "front") camera = render::CameraPreset::front;
+    else if (camera_text == "top") camera = render::CameraPreset::top;
+    else throw std::invalid_argument("--camera must be iso, front or top, got '" + camera_text + "'");
+  } catch (const std::invalid_argument& e) {
+    report_error(std::string("render: ") + e.what());
+    return exit_bad_input;
+  }
+  if (!fs::exists(run_path)) {
+    report_error("run file '" + run_path + "' does not exist");
+    return exit_bad_input;
+  }
+
+  std::vector<std::size_t> frames;
+  std::vector<std::string> png_paths, vtp_paths;
+  std::string pvd_path;
+  try {
+    const RunFileReader run(run_path);
+    if (run.frame_count() == 0) run.frame(0);  // the reader's "holds no particle snapshots" error
+    if (all) {
+      for (std::size_t k = 0; k < run.frame_count(); ++k) frames.push_back(k);
+    } else {
+      const std::size_t k = vm.count("frame") ? frame_index : run.frame_count() - 1;
+      if (k >= run.frame_count()) run.frame(k);  // the reader's out-of-range error
+      frames.push_back(k);
+    }
+    // Output locations, checked before any rendering.
+    if (all) {
+      prepare_output_directory(output);
+      for (std::size_t k : frames) {
+        png_paths.push_back((fs::path(output) / (frame_name(k) + ".png")).string());
+        vtp_paths.push_back((fs::path(output) / (frame_name(k) + ".vtp")).string());
+      }
+      pvd_path = (fs::path(output) / "frames.pvd").string();
+    } else {
+      const fs::path out(output);
+      if (fs::is_directory(out))
+        throw OutputError("-o '" + output + "' is a directory; give a PNG path (or use --all for a directory)");
+      const fs::path parent = out.parent_path().empty() ? fs::path(".") : out.parent_path();
+      prepare_output_directory(parent.string());
+      png_paths.push_back(out.string());
+      const fs::path stem = parent / out.stem();
+      vtp_paths.push_back(stem.string() + ".vtp");
+      pvd_path = stem.string() + ".pvd";
+    }
+    if (!no_png) {
+      try {
+        render::require_writable(png_paths.front());
+      } catch (const std::runtime_error& e) {
+        throw OutputError(e.what());
+      }
+    }
+
+    std::optional<render::SnapshotRenderer> renderer;
+    if (!no_png) {
+      render::SnapshotOutput out;
+      out.width = size.width;
+      out.height = size.height;
+      out.dpi = dpi;
+      out.backend = backend;
+      try {
+        renderer.emplace(out);
+      } catch (const std::exception& e) {
+        report_error(std::string("render: cannot make the off-screen OpenGL context (--gl ") + gl_text + "): " +
+                     e.what());
+        return exit_failure;
+      }
+    }
+    std::vector<std::pair<double, std::string>> datasets;
+    const bool progress = frames.size() > 1 && isatty(STDERR_FILENO);
+    const std::string name = fs::path(run_path).filename().string();
+    for (std::size_t i = 0; i < frames.size(); ++i) {
+      const std::size_t k = frames[i];
+      const Frame frame = run.frame(k);
+      ParticleScalars scalars;
+      try {
+        scalars = particle_scalars(frame, field);
+      } catch (const std::invalid_argument& e) {
+        throw std::invalid_argument("frame " + std::to_string(k) + ": " + e.what());
+      }
+      if (renderer) {
+        render::ParticleScene scene;
+        scene.frame = &frame;
+        scene.scalars = scalars_for(scalars, color_by);
+        scene.scalar_name = scalar_title(color_by);
+        scene.color_map = color_by == ColorBy::cluster ? render::ColorMap::categorical : render::ColorMap::sequential;
+        if (range && color_by != ColorBy::cluster) {
+          scene.scalar_min = range->first;
+          scene.scalar_max = range->second;
+        }
+        scene.camera = camera;
+        std::ostringstream title;
+        title << name << "  frame " << k << "  τ = " << format_value(frame.collisions_per_particle, 4)
+              << "  t = " << format_value(frame.time, 4);
+        if (color_by == ColorBy::cluster) title << "  (" << scalars.cluster_count << " clusters)";
+        scene.title = title.str();
+        renderer->render(scene, png_paths[i]);
+      }
+      if (vtk) {
+        render::write_vtp(frame,
+                          {{"local_solid_fraction", scalars.solid_fraction},
+                           {"cluster_id", scalars.cluster},
+                           {"speed", scalars.speed},
+                           {"kinetic_energy", scalars.energy}},
+                          vtp_paths[i]);
+        datasets.emplace_back(frame.time, fs::path(vtp_paths[i]).filename().string());
+      }
+      if (progress) std::fprintf(stderr, "\rrender: frame %zu/%zu", i + 1, frames.size());
+    }
+    if (progress) std::fprintf(stderr, "\n");
+    if (vtk) render::write_pvd(datasets, pvd_path);
+    if (!no_png)
+      std::printf("%s: %zu PNG%s (%dx%d, %s, colour by %s)%s\n", all ? output.c_str() : png_paths.front().c_str(),
+                  frames.size(), frames.size() == 1 ? "" : "s", size.width, size.height, render::to_string(backend),
+                  color_text.c_str(), all ? " frame_NNNN.png" : "");
+    if (vtk)
+      std::printf("%s: %zu .vtp file%s and %s\n", all ? output.c_str() : vtp_paths.front().c_str(), frames.size(),
+                  frames.size() == 1 ? "" : "s", pvd_path.c_str());
+    return exit_ok;
+  } catch (const RunFileError& e) {
+    report_error(e.what());
+    return exit_bad_input;
+  } catch (const OutputError& e) {
+    report_error(e.what());
+    return exit_bad_input;
+  } catch (const std::invalid_argument& e) {
+    report_error("render '" + run_path + "': " + e.what());
+    return exit_bad_input;
+  }
+#endif
 }
 
 }  // namespace grainflow::cli

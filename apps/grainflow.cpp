@@ -20,6 +20,9 @@ const std::map<std::string, Subcommand>& subcommands() {
       {"analyze", {grainflow::cli::command_analyze, "analyse a run file: haff, clusters, fields, stress, profiles"}},
       {"onset", {grainflow::cli::command_onset, "cluster-onset diagnostic over system sizes and seeds"}},
       {"render", {grainflow::cli::command_render, "render particle snapshots of a run file (PNG, VTK XML)"}},
+#ifdef GRAINFLOW_HAVE_REPRODUCE
+      {"reproduce", {grainflow::cli::command_reproduce, "regenerate the seed paper's figures (fig1 … fig7, all)"}},
+#endif
   };
   return table;
 }

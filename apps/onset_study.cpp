@@ -113,11 +113,7 @@ OnsetRun run_one(const OnsetOptions& o, std::int64_t particles, std::uint64_t se
         r.max_structure_factor = std::max(r.max_structure_factor, d.structure_factor_max);
         r.max_flow_energy_fraction = std::max(r.max_flow_energy_fraction, d.flow_energy_fraction);
       }
-      for (std::size_t k = 0; k + 1 < energy_max.size(); ++k)
-        if (energy_max[k] > o.vortex_threshold && energy_max[k + 1] > o.vortex_threshold) {
-          r.vortex_tau = tau[k];
-          break;
-        }
+      if (const auto k = first_sustained_exceedance(energy_max, o.vortex_threshold)) r.vortex_tau = tau[*k];
       r.transverse_growth = growth_rate(tau, energy_mean, growth_saturation_fraction * static_cast<double>(particles));
     }
     if (!o.keep_runs) std::filesystem::remove(r.run_file);

@@ -97,6 +97,33 @@ class LeesEdwardsBoundary {
     }
   }
 
+  /// The far layer of c's neighbourhood after entering c along `axis`, as for a periodic box, when
+  /// neither the old nor the new cell touches the sliding faces; otherwise false (the caller scans
+  /// every neighbour cell: the sliding rows do not shift with the particle).
+  template <class F>
+  bool for_each_entered_cell(const CellGrid<D>& grid, const Coords& c, int axis, int direction, double /*t*/,
+                             F&& visit) const {
+    const int ny = grid.count(1);
+    const int old_y = axis == 1 ? c[1] - direction : c[1];
+    if (c[1] < 1 || c[1] > ny - 2 || old_y < 1 || old_y > ny - 2) return false;
+    Coords n = c;
+    n[axis] = wrap_cell(c[axis] + direction, grid.count(axis));
+    const int a = axis == 0 ? 1 : 0, b = axis == D - 1 ? D - 2 : D - 1;  // the axes across the layer
+    for (int da = -1; da <= 1; ++da) {
+      n[a] = wrap_cell(c[a] + da, grid.count(a));
+      if constexpr (D == 3) {
+        for (int db = -1; db <= 1; ++db) {
+          n[b] = wrap_cell(c[b] + db, grid.count(b));
+          visit(grid.linear(n));
+        }
+      } else {
+        (void)b;
+        visit(grid.linear(n));
+      }
+    }
+    return true;
+  }
+
   void cross_face(const CellGrid<D>& grid, Coords& c, int axis, int direction, Vec<D>& x, Vec<D>& v,
                   double t) const {
     c[axis] += direction;

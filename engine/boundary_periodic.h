@@ -50,6 +50,19 @@ class PeriodicBoundary {
     for_each_offset<0>(grid, c, n, visit);
   }
 
+  /// After a particle has entered cell c through a face along `axis` in `direction`: visits the
+  /// cells that have just become neighbours, the far layer of c's neighbourhood (3^(D−1) cells),
+  /// and returns true. A boundary that cannot tell returns false and the caller scans every
+  /// neighbour cell.
+  template <class F>
+  bool for_each_entered_cell(const CellGrid<D>& grid, const Coords& c, int axis, int direction, double /*t*/,
+                             F&& visit) const {
+    Coords n{};
+    n[axis] = wrap_cell(c[axis] + direction, grid.count(axis));
+    for_each_layer_offset<0>(grid, c, axis, n, visit);
+    return true;
+  }
+
   /// Particle crosses the face of its cell along `axis` in direction `direction` (±1).
   void cross_face(const CellGrid<D>& grid, Coords& c, int axis, int direction, Vec<D>& x, Vec<D>& /*v*/,
                   double /*t*/) const {
@@ -81,6 +94,20 @@ class PeriodicBoundary {
       for (int d = -1; d <= 1; ++d) {
         n[K] = wrap_cell(c[K] + d, grid.count(K));
         for_each_offset<K + 1>(grid, c, n, visit);
+      }
+    }
+  }
+
+  template <int K, class F>
+  void for_each_layer_offset(const CellGrid<D>& grid, const Coords& c, int axis, Coords& n, F& visit) const {
+    if constexpr (K == D) {
+      visit(grid.linear(n));
+    } else if (K == axis) {
+      for_each_layer_offset<K + 1>(grid, c, axis, n, visit);
+    } else {
+      for (int d = -1; d <= 1; ++d) {
+        n[K] = wrap_cell(c[K] + d, grid.count(K));
+        for_each_layer_offset<K + 1>(grid, c, axis, n, visit);
       }
     }
   }

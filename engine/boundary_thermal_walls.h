@@ -61,6 +61,31 @@ class ThermalWallBoundary {
     }
   }
 
+  /// The far layer of c's neighbourhood after entering c along `axis` (cells beyond the walls do
+  /// not exist: along x the layer may be empty, across it it may be two cells wide instead of three).
+  template <class F>
+  bool for_each_entered_cell(const CellGrid<D>& grid, const Coords& c, int axis, int direction, double /*t*/,
+                             F&& visit) const {
+    Coords n = c;
+    n[axis] = axis == 0 ? c[0] + direction : wrap_cell(c[axis] + direction, grid.count(axis));
+    if (n[0] < 0 || n[0] >= grid.count(0)) return true;
+    const int a = axis == 0 ? 1 : 0, b = axis == D - 1 ? D - 2 : D - 1;  // the axes across the layer
+    for (int da = -1; da <= 1; ++da) {
+      n[a] = a == 0 ? c[0] + da : wrap_cell(c[a] + da, grid.count(a));
+      if (a == 0 && (n[0] < 0 || n[0] >= grid.count(0))) continue;
+      if constexpr (D == 3) {
+        for (int db = -1; db <= 1; ++db) {
+          n[b] = wrap_cell(c[b] + db, grid.count(b));
+          visit(grid.linear(n));
+        }
+      } else {
+        (void)b;
+        visit(grid.linear(n));
+      }
+    }
+    return true;
+  }
+
   void cross_face(const CellGrid<D>& grid, Coords& c, int axis, int direction, Vec<D>& x, Vec<D>& /*v*/,
                   double /*t*/) const {
     if (axis == 0) {  // the walls stop every particle before it leaves the outer cells

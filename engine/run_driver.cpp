@@ -154,7 +154,10 @@ RunSummary run_system(const RunConfig& cfg, const RunOptions& opt, Boundary boun
     row[ob::temperature] = {th.temperature};
     row[ob::kinetic_energy] = {th.kinetic_energy};
     row[ob::velocity_kurtosis] = {th.kurtosis};
-    row[ob::pressure_tensor] = std::vector<double>(interval.pressure.data(), interval.pressure.data() + D * D);
+    std::vector<double> pressure(D * D);  // row-major, as the dataset is laid out
+    for (int a = 0; a < D; ++a)
+      for (int b = 0; b < D; ++b) pressure[static_cast<std::size_t>(a * D + b)] = interval.pressure(a, b);
+    row[ob::pressure_tensor] = std::move(pressure);
     row[ob::energy_dissipated] = {sim.energy_dissipated()};
     row[ob::dissipation_rate] = {interval.dissipation_rate};
     const std::uint64_t dc = s.collisions - last_coll;

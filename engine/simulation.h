@@ -8,6 +8,7 @@
 // This is correct because every particle whose trajectory changes re-predicts against all of its
 // neighbours, so for every pair that will collide at least one of the two holds an event no later
 // than that collision.
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <cstdint>
@@ -77,6 +78,7 @@ class Simulation {
     kind_.assign(n, EventKind::none);
     partner_.assign(n, 0);
     partner_counter_.assign(n, 0);
+    collision_time_.assign(n, never);
     aux_.assign(n, 0);
     for (std::size_t i = 0; i < n; ++i) {
       p_.local_time[i] = now_;
@@ -225,11 +227,120 @@ class Simulation {
     }
   }
 
-  /// Finds i's earliest event from now (i must be advanced to now) and schedules it.
+  /// Finds i's earliest event from now (i must be advanced to now) and schedules it: the earliest
+  /// collision with any particle of the neighbour cells becomes i's collision candidate.
   void predict(Slot i) {
+    const Coords c = grid_.coords(p_.cell[i]);
+    Candidate best;
+    Scanner scan{*this, i, best};
+    boundary_.for_each_neighbour_cell(grid_, c, now_, scan);
+    scan.flush();
+    keep_candidate(i, best);
+    schedule(i, c);
+  }
+
+  /// After i crossed into cell c through a face along `axis`: only the cells that have just become
+  /// neighbours (one layer, 3^(D−1) cells instead of 3^D) are scanned, when i's candidate still
+  /// holds. Why this misses nothing: every pair in the overlap of the old and new neighbourhoods was
+  /// covered when i last scanned them all (its candidate is no later than each of those collisions)
+  /// or is held by the partner, whose own candidate only ever gets earlier between its full scans;
+  /// a full scan follows every velocity change and every candidate found stale.
+  void predict_after_crossing(Slot i, const Coords& c, int axis, int direction) {
+    Candidate best{collision_time_[i], partner_[i]};
+    if (best.time != never && p_.counter[best.partner] != partner_counter_[i]) {
+      predict(i);  // the candidate's partner has changed course: nothing from the last scan holds
+      return;
+    }
+    Scanner scan{*this, i, best};
+    if (!boundary_.for_each_entered_cell(grid_, c, axis, direction, now_, scan)) {
+      predict(i);
+      return;
+    }
+    scan.flush();
+    if (best.partner != partner_[i] || best.time != collision_time_[i]) keep_candidate(i, best);
+    schedule(i, c);
+  }
+
+  struct Candidate {
+    double time = never;  ///< absolute time of the earliest collision found
+    Slot partner = 0;
+  };
+
+  /// Gathers the particles of neighbour cells, then tests them against i in batches. Walking the
+  /// cell lists and testing pairs in separate loops keeps the pair test free of the list walk's
+  /// unpredictable exits; the test itself has no data-dependent branch (each of its branches would
+  /// be taken about half the time, and mispredictions dominated the profile).
+  struct Scanner {
+    Scanner(const Simulation& s, Slot particle, Candidate& b) : sim(s), i(particle), best(b) {}
+    const Simulation& sim;
+    Slot i;
+    Candidate& best;
+    std::uint32_t count = 0;
+    std::array<Slot, 64> batch;
+
+    void operator()(std::int32_t cell) {
+      for (std::int32_t j = sim.grid_.first(cell); j != CellGrid<D>::none; j = sim.grid_.next(j)) {
+        batch[count++] = static_cast<Slot>(j);
+        if (count == batch.size()) flush();
+      }
+    }
+    void flush() {
+      sim.test_pairs(i, batch.data(), count, best);
+      count = 0;
+    }
+  };
+
+  /// Earliest contact of i with each of the n particles js[...] (i itself may be among them), as
+  /// pair_contact_delay computes it, kept in best when earlier.
+  void test_pairs(Slot i, const Slot* js, std::uint32_t n, Candidate& best) const {
+    const Vec<D> xi = p_.position[i];
+    const Vec<D> vi = p_.velocity[i];
+    const double sigma = contact_distance();
+    const double growth = settings_.diameter_growth_rate;
+    Vec<D> xj, vj, r, v;
+    if (growth != 0.0) {  // preparation only: the plain form
+      for (std::uint32_t k = 0; k < n; ++k) {
+        const Slot j = js[k];
+        if (j == i) continue;
+        extrapolate(j, xj, vj);
+        boundary_.pair(xi, vi, xj, vj, now_, r, v);
+        const double s = growing_contact_delay<D>(r, v, sigma, growth);
+        if (now_ + s < best.time) best = {now_ + s, j};
+      }
+      return;
+    }
+    const double sigma2 = sigma * sigma;
+    double best_time = best.time;
+    Slot best_partner = best.partner;
+    for (std::uint32_t k = 0; k < n; ++k) {
+      const Slot j = js[k];
+      extrapolate(j, xj, vj);
+      boundary_.pair(xi, vi, xj, vj, now_, r, v);
+      const double b = r.dot(v);
+      const double c = r.squaredNorm() - sigma2;
+      const double disc = b * b - v.squaredNorm() * c;
+      // the three outcomes of pair_contact_delay, selected without branches
+      const double root = std::sqrt(disc > 0.0 ? disc : 0.0);
+      const double s = c <= 0.0 ? 0.0 : c / (-b + root);
+      const bool hits = b < 0.0 && (c <= 0.0 || disc > 0.0) && j != i;
+      const double t = hits ? now_ + s : never;
+      const bool earlier = t < best_time;
+      best_time = earlier ? t : best_time;
+      best_partner = earlier ? j : best_partner;
+    }
+    best = {best_time, best_partner};
+  }
+
+  void keep_candidate(Slot i, const Candidate& best) {
+    collision_time_[i] = best.time;
+    partner_[i] = best.partner;
+    partner_counter_[i] = best.time == never ? 0 : p_.counter[best.partner];
+  }
+
+  /// i's event: the earliest of its collision candidate, leaving cell c, a wall and a rescan.
+  void schedule(Slot i, const Coords& c) {
     const Vec<D>& xi = p_.position[i];
     const Vec<D>& vi = p_.velocity[i];
-    const Coords c = grid_.coords(p_.cell[i]);
     double best = never;
     EventKind kind = EventKind::none;
     std::uint32_t aux = 0;
@@ -253,30 +364,14 @@ class Simulation {
       best = rescan;
       kind = EventKind::rescan;
     }
-    Slot partner = 0;
-    Vec<D> xj, vj, r, v;
-    const double sigma = contact_distance();
-    const double growth = settings_.diameter_growth_rate;
-    boundary_.for_each_neighbour_cell(grid_, c, now_, [&](std::int32_t cell) {
-      for (std::int32_t j = grid_.first(cell); j != CellGrid<D>::none; j = grid_.next(j)) {
-        if (static_cast<Slot>(j) == i) continue;
-        extrapolate(static_cast<Slot>(j), xj, vj);
-        boundary_.pair(xi, vi, xj, vj, now_, r, v);
-        const double s = growth == 0.0 ? pair_contact_delay<D>(r, v, sigma) : growing_contact_delay<D>(r, v, sigma, growth);
-        if (s < best) {
-          best = s;
-          kind = EventKind::collision;
-          partner = static_cast<Slot>(j);
-        }
-      }
-    });
+    double t = kind == EventKind::none ? never : now_ + best;
+    if (collision_time_[i] < t || (collision_time_[i] == t && t != never)) {
+      t = collision_time_[i];
+      kind = EventKind::collision;
+    }
     kind_[i] = kind;
     aux_[i] = aux;
-    if (kind == EventKind::collision) {
-      partner_[i] = partner;
-      partner_counter_[i] = p_.counter[partner];
-    }
-    queue_.update(i, kind == EventKind::none ? never : now_ + best);
+    queue_.update(i, t);
   }
 
   void process(Slot i) {
@@ -299,7 +394,7 @@ class Simulation {
                              p_.velocity[i], now_);
         p_.cell[i] = grid_.linear(c);
         grid_.insert(static_cast<std::int32_t>(i), p_.cell[i]);
-        predict(i);
+        predict_after_crossing(i, c, static_cast<int>(aux_[i] / 2), (aux_[i] % 2) ? +1 : -1);
         return;
       }
       case EventKind::wall: {
@@ -394,6 +489,7 @@ class Simulation {
   std::vector<EventKind> kind_;
   std::vector<Slot> partner_;
   std::vector<std::uint32_t> partner_counter_;
+  std::vector<double> collision_time_;  ///< absolute time of i's collision candidate (never: none)
   std::vector<std::uint32_t> aux_;
   std::vector<Observer<D>*> collision_observers_, wall_observers_, all_observers_;
   std::uint64_t collisions_ = 0, events_ = 0, elastic_by_tc_ = 0, wall_hits_ = 0;

@@ -1,0 +1,24 @@
+#pragma once
+// Shared by figures 5–7: the conduction runs of physics.md validation case 5 (3D, L_x = 40σ,
+// L_y = L_z = 20σ, φ = 0.1, N = 3056, e = 0.9, T_c = 1, T_h = 4) and their analysed profiles.
+#include "analysis/conduction_profiles.h"
+#include "render/chart_spec.h"
+#include "reproduce/recipe.h"
+
+namespace grainflow::reproduce {
+
+inline constexpr int conduction_particles = 3056;
+inline constexpr double conduction_phi = 0.1, conduction_restitution = 0.9;
+/// The external-force case (Fig. 6): F = −0.05 T_c/σ per particle, from the hot wall to the cold.
+inline constexpr double conduction_force = -0.05;
+
+RunSpec conduction_spec(const std::string& figure, double force, Quality q);
+analysis::ConductionProfiles conduction_profiles(const FigureContext& ctx, const RunSpec& run);
+
+/// Grey bands over the Knudsen layers (2.5 local mean free paths from each wall).
+std::vector<render::XBand> knudsen_bands(const analysis::ConductionProfiles& p);
+
+/// Writes the profile table (x, n, T, q, q_NS, P_xx at centres, λ, bulk flag) as CSV.
+void write_profile_csv(const analysis::ConductionProfiles& p, const std::string& path);
+
+}  // namespace grainflow::reproduce

@@ -1,0 +1,104 @@
+// Figure 1 of Hrenya 2010: a homogeneous cooling system early (homogeneous) and late (clustered).
+// 3D, φ = 0.3, e = 0.85, in a box large enough to cluster (N = 8000, L = 24σ > L_c,cluster = 19σ,
+// physics.md §3.2). Snapshots show a slice 4σ thick, coloured by the local solid fraction; the
+// vector panel tracks the clustering diagnostics over the run.
+#include <cmath>
+
+#include "reproduce/figure_output.h"
+#include "reproduce/recipes_common.h"
+#include "reproduce/snapshot_helpers.h"
+#include "engine/run_file_reader.h"
+
+namespace grainflow::reproduce {
+namespace {
+
+constexpr double phi = 0.3, restitution = 0.85;
+constexpr double slice_half_thickness = 2.0;
+/// Snapshots are compared on a fixed colour range so that early and late frames read alike.
+constexpr double colour_max_phi = 0.6;
+
+int particles(Quality q) { return q == Quality::quick ? 8000 : 32000; }
+double duration(Quality q) { return q == Quality::quick ? 600 : 1000; }
+
+std::vector<RunSpec> plan(Quality q) {
+  return {hcs_run("fig1", particles(q), phi, restitution, 1, duration(q), 5.0, 25.0)};
+}
+
+FigureResult make(const FigureContext& ctx, const std::vector<RunSpec>& runs) {
+  FigureResult result;
+  const RunFileReader run(ctx.run_file(runs.front()));
+  std::vector<FrameDiagnostics> diag;
+  for (std::size_t k = 0; k < run.frame_count(); ++k) diag.push_back(diagnose(run.frame(k)));
+  const std::size_t early = std::min<std::size_t>(1, run.frame_count() - 1), late = run.frame_count() - 1;
+  for (auto [index, tag] : {std::pair{early, std::string("a")}, std::pair{late, std::string("b")}}) {
+    const Frame f = run.frame(index);
+    const Frame s = slice(f, slice_half_thickness);
+    // colour from the full 3D field, restricted to the slice's particles
+    const std::vector<double> phi_all = local_solid_fraction(f);
+    std::vector<double> phi_slice;
+    const double zc = 0.5 * f.box[2];
+    for (std::size_t i = 0; i < f.size(); ++i)
+      if (std::abs(f.positions[3 * i + 2] - zc) < slice_half_thickness) phi_slice.push_back(phi_all[i]);
+    const std::string png = ctx.output_dir + "/fig1" + tag + ".png";
+    render_density_snapshot(s, phi_slice, colour_max_phi,
+                            std::string(tag == "a" ? "(a) early" : "(b) late") + ", τ = " +
+                                format(f.collisions_per_particle, 3),
+                            ctx, png);
+    result.files.push_back(png);
+  }
+  Table table;
+  std::vector<double> tau, inhom, largest, count, transverse;
+  for (const auto& d : diag) {
+    tau.push_back(d.tau);
+    inhom.push_back(d.inhomogeneity);
+    largest.push_back(d.largest_cluster_fraction);
+    count.push_back(d.cluster_count);
+    transverse.push_back(d.transverse_energy);
+  }
+  table.add("collisions_per_particle", tau);
+  table.add("inhomogeneity_index", inhom);
+  table.add("largest_cluster_fraction", largest);
+  table.add("cluster_count", count);
+  table.add("transverse_mode_relative_energy", transverse);
+  write_csv(table, ctx.output_dir + "/fig1.csv");
+
+  render::ChartSpec chart;
+  chart.columns = 2;
+  render::Panel a;
+  a.title = "Density inhomogeneity (1 = homogeneous gas)";
+  a.x = {"collisions per particle τ", render::AxisScale::linear, std::nullopt, std::nullopt};
+  a.y = {"Var(N_cell) / Var_homogeneous", render::AxisScale::log, std::nullopt, std::nullopt};
+  a.series.push_back(marker_series("inhomogeneity index", tau, inhom, {}, render::palette[0]));
+  a.series.back().line = true;
+  a.legend = false;
+  render::Panel b;
+  b.title = "Vortices and clusters";
+  b.x = a.x;
+  b.y = {"value", render::AxisScale::log, std::nullopt, std::nullopt};
+  std::vector<double> largest_plot = largest;
+  for (double& v : largest_plot) v = std::max(v, 1e-3);
+  b.series.push_back(marker_series("transverse-mode energy / noise", tau, transverse, {}, render::palette[1]));
+  b.series.back().line = true;
+  b.series.push_back(marker_series("largest-cluster fraction (≥ 0.001)", tau, largest_plot, {}, render::palette[2],
+                                   render::MarkerStyle::square));
+  b.series.back().line = true;
+  b.legend_position = render::LegendPosition::top_left;
+  chart.panels = {a, b};
+  for (auto& f : write_chart(chart, ctx, "fig1", 1800, 800)) result.files.push_back(f);
+
+  result.checks.push_back(check_true("early frame is homogeneous", diag[early].inhomogeneity < 2.0,
+                                     "inhomogeneity index " + format(diag[early].inhomogeneity, 3) +
+                                         " at τ = " + format(diag[early].tau, 3) + " (homogeneous ≈ 1, threshold 2)"));
+  result.checks.push_back(check_true("late frame is clustered", diag[late].inhomogeneity > 3.0 &&
+                                                                    diag[late].cluster_count >= 1,
+                                     "inhomogeneity index " + format(diag[late].inhomogeneity, 3) + ", " +
+                                         format(diag[late].cluster_count, 3) + " clusters, largest holds " +
+                                         format(100 * diag[late].largest_cluster_fraction, 3) + "% of particles"));
+  return result;
+}
+
+}  // namespace
+
+Recipe fig1_recipe() { return {"fig1", "HCS snapshots: homogeneous early, clustered late", plan, make}; }
+
+}  // namespace grainflow::reproduce

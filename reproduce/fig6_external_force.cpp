@@ -1,0 +1,105 @@
+// Figure 6 of Hrenya 2010: bounded conduction with a constant body force from the hot wall to the
+// cold one (F = −0.05 T_c/σ). The force separates the locations of ∇T = 0 and ∇n = 0, so the two
+// coefficients of q = −k∇T − µ∇n can be read off one at a time: µ = −q/n′ where T′ = 0 and
+// k = −q/T′ where n′ = 0 (physics.md §5.4), compared with Garzó–Dufty 1999 at the local n and T.
+#include <cmath>
+
+#include "reproduce/conduction_figures.h"
+#include "reproduce/figure_output.h"
+#include "reproduce/recipes_common.h"
+
+namespace grainflow::reproduce {
+namespace {
+
+std::vector<RunSpec> plan(Quality q) { return {conduction_spec("fig6", conduction_force, q)}; }
+
+double interpolate(const std::vector<double>& x, const std::vector<double>& y, double at) {
+  for (std::size_t k = 0; k + 1 < x.size(); ++k)
+    if (at >= x[k] && at <= x[k + 1]) return y[k] + (y[k + 1] - y[k]) * (at - x[k]) / (x[k + 1] - x[k]);
+  return NAN;
+}
+
+FigureResult make(const FigureContext& ctx, const std::vector<RunSpec>& runs) {
+  FigureResult result;
+  const analysis::ConductionProfiles p = conduction_profiles(ctx, runs.front());
+  write_profile_csv(p, ctx.output_dir + "/fig6.csv");
+  render::ChartSpec chart;
+  chart.columns = 3;
+  auto panel = [&](const std::string& title, const std::string& ylabel, const analysis::Profile& prof,
+                   render::Color colour) {
+    render::Panel pn;
+    pn.title = title;
+    pn.x = {"x / σ", render::AxisScale::linear, 0.0, p.pressure_xx.position.back() + 0.5};
+    pn.y = {ylabel, render::AxisScale::linear, std::nullopt, std::nullopt};
+    pn.series.push_back(marker_series("MD", prof.position, prof.value, prof.standard_error, colour));
+    pn.series.back().marker_size = 3.5;
+    pn.x_bands = knudsen_bands(p);
+    pn.legend = false;
+    if (p.temperature_minimum) {
+      render::MarkerLine m;
+      m.position = p.temperature_minimum->position;
+      m.text = "∇T = 0";
+      pn.markers.push_back(m);
+    }
+    if (p.density_extremum) {
+      render::MarkerLine m;
+      m.position = p.density_extremum->position;
+      m.text = "∇n = 0";
+      m.color = {200, 60, 60};
+      pn.markers.push_back(m);
+    }
+    return pn;
+  };
+  chart.panels = {panel("number density (F = −0.05 T_c/σ)", "n σ³", p.number_density, render::palette[0]),
+                  panel("temperature", "T / T_c", p.temperature, render::palette[1]),
+                  panel("heat flux", "q_x / (T_c √(T_c/m) σ⁻²)", p.heat_flux, render::palette[2])};
+  for (auto& f : write_chart(chart, ctx, "fig6", 2100, 750)) result.files.push_back(f);
+
+  const auto& x = p.number_density.position;
+  Table coefficients;
+  if (p.mu_at_zero_temperature_gradient) {
+    const auto& mu = *p.mu_at_zero_temperature_gradient;
+    const double mu_gd = interpolate(x, p.diffusive_heat_gd99, mu.position);
+    coefficients.add("mu_position", {mu.position});
+    coefficients.add("mu_md", {mu.value});
+    coefficients.add("mu_md_se", {mu.standard_error});
+    coefficients.add("mu_gd99", {mu_gd});
+    result.checks.push_back(check_true("µ at ∇T = 0 is positive, within a factor 2 of Garzó–Dufty",
+                                       mu.value > 0 && mu.value < 2 * mu_gd && mu.value > 0.5 * mu_gd,
+                                       "µ = " + format(mu.value, 3) + " ± " + format(mu.standard_error, 2) +
+                                           " at x = " + format(mu.position, 3) + " σ; GD99 " + format(mu_gd, 3)));
+  } else {
+    result.checks.push_back(check_true("∇T = 0 found in the bulk", false, "no zero of dT/dx outside the Knudsen layers"));
+  }
+  if (p.k_at_zero_density_gradient) {
+    const auto& k = *p.k_at_zero_density_gradient;
+    const double k_gd = interpolate(x, p.conductivity_gd99, k.position);
+    coefficients.add("k_position", {k.position});
+    coefficients.add("k_md", {k.value});
+    coefficients.add("k_md_se", {k.standard_error});
+    coefficients.add("k_gd99", {k_gd});
+    result.checks.push_back(check_close("k at ∇n = 0 against Garzó–Dufty", k.value, k_gd, 0.2));
+  } else {
+    result.checks.push_back(check_true("∇n = 0 found in the bulk", false, "no zero of dn/dx outside the Knudsen layers"));
+  }
+  if (!coefficients.header.empty()) write_csv(coefficients, ctx.output_dir + "/fig6_coefficients.csv");
+  if (p.temperature_minimum && p.density_extremum) {
+    const double separation = std::abs(p.temperature_minimum->position - p.density_extremum->position);
+    const double error = std::hypot(p.temperature_minimum->standard_error, p.density_extremum->standard_error);
+    result.checks.push_back(check_true("the force separates ∇T = 0 from ∇n = 0", separation > 2 * error,
+                                       "separation " + format(separation, 3) + " σ, combined error " +
+                                           format(error, 2) + " σ"));
+  }
+  result.checks.push_back(check_true("dP_xx/dx = nF within 1%", p.pressure_nonuniformity < 0.01,
+                                     "largest deviation of P_xx − ∫nF dx from uniform: " +
+                                         format(100 * p.pressure_nonuniformity, 2) + "%"));
+  result.notes.push_back("GD99 µ uses the logarithmic-derivative reading of µ_k* (physics.md §4.2: unresolved; "
+                         "the MFIX reading is 2.3× larger at φ = 0.3)");
+  return result;
+}
+
+}  // namespace
+
+Recipe fig6_recipe() { return {"fig6", "Conduction with an external force: isolating µ and k", plan, make}; }
+
+}  // namespace grainflow::reproduce

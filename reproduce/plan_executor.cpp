@@ -1,0 +1,130 @@
+#include "reproduce/plan_executor.h"
+
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <mutex>
+#include <set>
+#include <sstream>
+#include <stdexcept>
+#include <thread>
+
+#include "engine/config.h"
+#include "engine/run_driver.h"
+#include "engine/run_file_reader.h"
+
+namespace grainflow::reproduce {
+
+std::string to_string(Quality q) { return q == Quality::quick ? "quick" : "paper"; }
+
+std::string RunSpec::config_ini() const { return parse_config_text("", settings).to_ini(); }
+
+std::string RunSpec::id() const {
+  // FNV-1a 64-bit over the resolved configuration: the same physics gives the same cache entry.
+  std::uint64_t h = 1469598103934665603ull;
+  for (unsigned char c : config_ini()) {
+    h ^= c;
+    h *= 1099511628211ull;
+  }
+  char text[17];
+  std::snprintf(text, sizeof text, "%016llx", static_cast<unsigned long long>(h));
+  return text;
+}
+
+std::vector<RunSpec> unique_runs(const std::vector<RunSpec>& plan) {
+  std::vector<RunSpec> out;
+  std::set<std::string> seen;
+  for (const RunSpec& r : plan)
+    if (seen.insert(r.id()).second) out.push_back(r);
+  return out;
+}
+
+bool run_is_complete(const std::string& path) {
+  if (!std::filesystem::exists(path)) return false;
+  try {
+    return RunFileReader(path).parameter("status") == "complete";
+  } catch (const std::exception&) {
+    return false;
+  }
+}
+
+PlanResult execute_plan(const std::vector<RunSpec>& plan, const std::string& cache_dir, int jobs, bool progress) {
+  const auto start = std::chrono::steady_clock::now();
+  std::filesystem::create_directories(cache_dir);
+  const std::vector<RunSpec> runs = unique_runs(plan);
+  PlanResult result;
+  std::vector<const RunSpec*> todo;
+  for (const RunSpec& r : runs) {
+    const std::string path = cache_dir + "/" + r.id() + ".h5";
+    result.files[r.id()] = path;
+    if (run_is_complete(path)) ++result.cached;
+    else todo.push_back(&r);
+  }
+  std::atomic<std::size_t> next{0}, done{0};
+  std::mutex lock;
+  std::vector<std::string> failures;
+  std::set<std::string> running;
+  auto report = [&](const std::string& what) {
+    if (!progress) return;
+    const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const double eta = done > 0 ? elapsed * static_cast<double>(todo.size() - done) / static_cast<double>(done) : NAN;
+    std::fprintf(stderr, "reproduce: %zu/%zu runs done (%zu cached), %zu running, %.0fs elapsed, ETA %s  %s\n",
+                 done.load(), todo.size(), result.cached, running.size(), elapsed,
+                 std::isfinite(eta) ? (std::to_string(static_cast<int>(eta)) + "s").c_str() : "--", what.c_str());
+  };
+  auto worker = [&] {
+    for (;;) {
+      const std::size_t k = next++;
+      if (k >= todo.size()) return;
+      const RunSpec& r = *todo[k];
+      const std::string path = result.files[r.id()];
+      {
+        std::lock_guard<std::mutex> g(lock);
+        running.insert(r.id());
+        report("started " + r.figure + " " + r.label);
+      }
+      try {
+        RunOptions options;
+        options.output = path + ".partial";
+        options.progress = false;
+        const RunSummary s = execute_run(parse_config_text("", r.settings), options);
+        std::filesystem::rename(options.output, path);  // only complete runs carry the cache name
+        std::lock_guard<std::mutex> g(lock);
+        if (s.collapsed) failures.push_back(r.figure + " " + r.label + ": " + s.message);
+      } catch (const std::exception& e) {
+        std::lock_guard<std::mutex> g(lock);
+        failures.push_back(r.figure + " " + r.label + ": " + e.what());
+      }
+      std::lock_guard<std::mutex> g(lock);
+      running.erase(r.id());
+      ++done;
+      report("finished " + r.figure + " " + r.label);
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int t = 0; t < std::max(1, jobs); ++t) pool.emplace_back(worker);
+  for (auto& t : pool) t.join();
+  result.executed = todo.size();
+  result.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  if (!failures.empty()) {
+    std::string message = "runs failed:";
+    for (const auto& f : failures) message += "\n  " + f;
+    throw std::runtime_error(message);
+  }
+  return result;
+}
+
+std::string plan_json(const std::vector<RunSpec>& plan) {
+  std::ostringstream out;
+  for (const RunSpec& r : unique_runs(plan)) {
+    out << "{\"id\": \"" << r.id() << "\", \"figure\": \"" << r.figure << "\", \"label\": \"" << r.label
+        << "\", \"settings\": [";
+    for (std::size_t k = 0; k < r.settings.size(); ++k) out << (k ? ", " : "") << '"' << r.settings[k] << '"';
+    out << "]}\n";
+  }
+  return out.str();
+}
+
+}  // namespace grainflow::reproduce

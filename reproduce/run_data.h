@@ -1,0 +1,28 @@
+#pragma once
+// Reading what recipes need from run files: scalar time series against τ, the pressure tensor,
+// and the conduction strip series in the analysis layer's type.
+#include <string>
+#include <vector>
+
+#include "analysis/conduction_profiles.h"
+#include "engine/run_file_reader.h"
+
+namespace grainflow::reproduce {
+
+struct ScalarSeries {
+  std::vector<double> tau, time, value;
+};
+
+/// An observable with one component per sample, against τ (collisions per particle).
+ScalarSeries read_scalar(const RunFileReader& run, const std::string& observable, std::size_t component = 0);
+
+/// The conduction strip observables of a run (throws if the run has none).
+analysis::StripSeries read_strips(const RunFileReader& run);
+
+/// Mean and standard error over seeds (sample standard deviation / √n; 0 for one seed).
+struct SeedMean {
+  double mean = 0.0, standard_error = 0.0;
+};
+SeedMean seed_mean(const std::vector<double>& values);
+
+}  // namespace grainflow::reproduce
