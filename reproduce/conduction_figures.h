@@ -9,8 +9,11 @@ namespace grainflow::reproduce {
 
 inline constexpr int conduction_particles = 3056;
 inline constexpr double conduction_phi = 0.1, conduction_restitution = 0.9;
-/// The external-force case (Fig. 6): F = −0.05 T_c/σ per particle, from the hot wall to the cold.
-inline constexpr double conduction_force = -0.05;
+/// The external-force case (Fig. 6): F = −0.015 T_c/σ per particle, from the hot wall to the cold.
+/// (physics.md proposes −0.05; with it the cooled gas collapses against the cold wall — n ≈ 0.8,
+/// nothing beyond x ≈ 14σ, the hot wall untouched — while −0.015 separates ∇T = 0 from ∇n = 0 by
+/// ~1.5σ and keeps gas across the whole box; measured.)
+inline constexpr double conduction_force = -0.015;
 
 RunSpec conduction_spec(const std::string& figure, double force, Quality q);
 analysis::ConductionProfiles conduction_profiles(const FigureContext& ctx, const RunSpec& run);

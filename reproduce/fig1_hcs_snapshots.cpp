@@ -1,7 +1,8 @@
-// Figure 1 of Hrenya 2010: a homogeneous cooling system early (homogeneous) and late (clustered).
-// 3D, φ = 0.3, e = 0.85, in a box large enough to cluster (N = 8000, L = 24σ > L_c,cluster = 19σ,
-// physics.md §3.2). Snapshots show a slice 4σ thick, coloured by the local solid fraction; the
-// vector panel tracks the clustering diagnostics over the run.
+// Figure 1 of Hrenya 2010 (a sketch there): a homogeneous cooling system early (homogeneous) and
+// late (clustered). 3D, φ = 0.3, e = 0.7, N = 8000 (L = 24σ, twice the cluster critical length
+// 12.4σ of physics.md §3.2; at e = 0.85 the same box shows vortices but only weak density
+// contrast by τ = 600). Snapshots show a slice 4σ thick coloured by the local solid fraction; the
+// vector panels track the clustering diagnostics over the run.
 #include <cmath>
 
 #include "reproduce/figure_output.h"
@@ -12,13 +13,16 @@
 namespace grainflow::reproduce {
 namespace {
 
-constexpr double phi = 0.3, restitution = 0.85;
+constexpr double phi = 0.3, restitution = 0.7;
+/// Clustered: the count variance of ~15-particle cells is ≥ 3× the homogeneous one (an early,
+/// homogeneous frame measures 1–1.6).
+constexpr double clustered_inhomogeneity = 3.0;
 constexpr double slice_half_thickness = 2.0;
 /// Snapshots are compared on a fixed colour range so that early and late frames read alike.
 constexpr double colour_max_phi = 0.6;
 
 int particles(Quality q) { return q == Quality::quick ? 8000 : 32000; }
-double duration(Quality q) { return q == Quality::quick ? 600 : 1000; }
+double duration(Quality q) { return q == Quality::quick ? 800 : 1200; }
 
 std::vector<RunSpec> plan(Quality q) {
   return {hcs_run("fig1", particles(q), phi, restitution, 1, duration(q), 5.0, 25.0)};
@@ -47,19 +51,21 @@ FigureResult make(const FigureContext& ctx, const std::vector<RunSpec>& runs) {
     result.files.push_back(png);
   }
   Table table;
-  std::vector<double> tau, inhom, largest, count, transverse;
+  std::vector<double> tau, inhom, largest, count, transverse, structure;
   for (const auto& d : diag) {
     tau.push_back(d.tau);
     inhom.push_back(d.inhomogeneity);
     largest.push_back(d.largest_cluster_fraction);
     count.push_back(d.cluster_count);
     transverse.push_back(d.transverse_energy);
+    structure.push_back(d.structure_factor);
   }
   table.add("collisions_per_particle", tau);
   table.add("inhomogeneity_index", inhom);
   table.add("largest_cluster_fraction", largest);
   table.add("cluster_count", count);
   table.add("transverse_mode_relative_energy", transverse);
+  table.add("structure_factor_kmin", structure);
   write_csv(table, ctx.output_dir + "/fig1.csv");
 
   render::ChartSpec chart;
@@ -82,6 +88,9 @@ FigureResult make(const FigureContext& ctx, const std::vector<RunSpec>& runs) {
   b.series.push_back(marker_series("largest-cluster fraction (≥ 0.001)", tau, largest_plot, {}, render::palette[2],
                                    render::MarkerStyle::square));
   b.series.back().line = true;
+  b.series.push_back(marker_series("structure factor S(k_min)", tau, structure, {}, render::palette[3],
+                                   render::MarkerStyle::diamond));
+  b.series.back().line = true;
   b.legend_position = render::LegendPosition::top_left;
   chart.panels = {a, b};
   for (auto& f : write_chart(chart, ctx, "fig1", 1800, 800)) result.files.push_back(f);
@@ -89,11 +98,14 @@ FigureResult make(const FigureContext& ctx, const std::vector<RunSpec>& runs) {
   result.checks.push_back(check_true("early frame is homogeneous", diag[early].inhomogeneity < 2.0,
                                      "inhomogeneity index " + format(diag[early].inhomogeneity, 3) +
                                          " at τ = " + format(diag[early].tau, 3) + " (homogeneous ≈ 1, threshold 2)"));
-  result.checks.push_back(check_true("late frame is clustered", diag[late].inhomogeneity > 3.0 &&
-                                                                    diag[late].cluster_count >= 1,
-                                     "inhomogeneity index " + format(diag[late].inhomogeneity, 3) + ", " +
-                                         format(diag[late].cluster_count, 3) + " clusters, largest holds " +
-                                         format(100 * diag[late].largest_cluster_fraction, 3) + "% of particles"));
+  result.checks.push_back(check_true(
+      "late frame is clustered",
+      diag[late].inhomogeneity > clustered_inhomogeneity && diag[late].cluster_count >= 1,
+      "inhomogeneity index " + format(diag[late].inhomogeneity, 3) + " (clustered > " +
+          format(clustered_inhomogeneity, 2) + "), S(k_min) = " + format(diag[late].structure_factor, 3) + ", " +
+          format(diag[late].cluster_count, 3) +
+          " clusters in " + format(diag[late].cell_side, 2) + "σ cells, the largest holding " +
+          format(100 * diag[late].largest_cluster_fraction, 3) + "% of the particles"));
   return result;
 }
 

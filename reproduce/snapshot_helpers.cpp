@@ -12,12 +12,19 @@ namespace grainflow::reproduce {
 FrameDiagnostics diagnose(const Frame& frame) {
   FrameDiagnostics d;
   d.tau = frame.collisions_per_particle;
-  const analysis::DensityField field = analysis::density_field(frame);
+  double volume = 1.0;
+  for (int k = 0; k < frame.dimension; ++k) volume *= frame.box[static_cast<std::size_t>(k)];
+  const double density = static_cast<double>(frame.size()) / volume;
+  analysis::DensityFieldOptions options;
+  options.cell_side = std::pow(cluster_cell_occupancy / density, 1.0 / frame.dimension);
+  d.cell_side = options.cell_side;
+  const analysis::DensityField field = analysis::density_field(frame, options);
   const analysis::ClusterResult c = analysis::detect_clusters(frame, field);
   d.inhomogeneity = c.inhomogeneity_index;
   d.largest_cluster_fraction = c.largest_cluster_fraction;
   d.cluster_count = static_cast<double>(c.cluster_count);
   d.transverse_energy = analysis::transverse_modes(frame).mean_relative_energy;
+  d.structure_factor = analysis::structure_factor(frame).mean;
   return d;
 }
 
@@ -50,7 +57,7 @@ void render_density_snapshot(const Frame& frame, const std::vector<double>& loca
   render::ParticleScene scene;
   scene.frame = &frame;
   scene.scalars = local_phi;
-  scene.scalar_name = "local solid fraction φ";
+  scene.scalar_name = "local φ";
   scene.scalar_min = 0.0;
   scene.scalar_max = max_phi;
   scene.title = title;
