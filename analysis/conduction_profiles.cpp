@@ -156,8 +156,8 @@ ConductionProfiles analyse_conduction(const StripSeries& s, const ConductionOpti
   out.pressure_xx = plane_profile(s.pressure_xx_kinetic, s.pressure_xx_collisional, s.strips, f, first, rows,
                                   s.origin, s.width);
   out.heat_flux = planes_to_centres(q_planes);
-  out.temperature_gradient = central_gradient(out.temperature);
-  out.density_gradient = central_gradient(out.number_density);
+  out.temperature_gradient = windowed_gradient(out.temperature, o.gradient_half_window);
+  out.density_gradient = windowed_gradient(out.number_density, o.gradient_half_window);
   const std::size_t n = out.number_density.value.size();
 
   // balances over the coarse strips

@@ -31,6 +31,11 @@ struct StripSeries {
 
 struct ConductionOptions {
   std::size_t coarsen = 2;  ///< strips of the analysis = this many recorded strips (w = coarsen × w_f)
+  /// Gradients from local line fits over 2h + 1 strips (windowed_gradient): h = 2 cuts the gradient
+  /// noise 2.2× against central differences, which keeps the errors-in-variables bias of the
+  /// flux-law fits at the % level (measured: the elastic Fourier fit is 12% low with central
+  /// differences).
+  std::size_t gradient_half_window = 2;
   double knudsen_layer_mean_free_paths = default_knudsen_layer_mean_free_paths;
   MuVariant mu_variant = MuVariant::logarithmic;
   /// Steady state: samples before this τ are discarded, or (if negative) the transient end is found
@@ -44,7 +49,7 @@ struct ConductionProfiles {
   std::size_t samples = 0;        ///< sample intervals averaged
   Profile number_density, temperature, heat_flux, dissipation_rate, force_work;  ///< at strip centres
   Profile pressure_xx;                                  ///< at strip edges (planes)
-  Profile temperature_gradient, density_gradient;       ///< central differences
+  Profile temperature_gradient, density_gradient;       ///< windowed line fits (options)
   std::vector<double> mean_free_path;                   ///< local Enskog λ(x) from n(x)
   std::vector<bool> bulk;                               ///< outside the Knudsen layers
   Profile heat_flux_navier_stokes;                      ///< −κ∇T − μ∇n (GD99, 3D only; empty otherwise)

@@ -41,6 +41,30 @@ Profile central_gradient(const Profile& p) {
   return g;
 }
 
+Profile windowed_gradient(const Profile& p, std::size_t h) {
+  if (h < 1) throw std::invalid_argument("windowed_gradient: half_window must be ≥ 1");
+  const std::size_t width = 2 * h + 1;
+  check_profile(p, width);
+  const std::size_t n = p.position.size();
+  Profile g{p.position, std::vector<double>(n), std::vector<double>(n)};
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::size_t lo = i < h ? 0 : std::min(i - h, n - width);
+    double xm = 0.0;
+    for (std::size_t j = lo; j < lo + width; ++j) xm += p.position[j] / static_cast<double>(width);
+    double sxx = 0.0;
+    for (std::size_t j = lo; j < lo + width; ++j) sxx += (p.position[j] - xm) * (p.position[j] - xm);
+    double slope = 0.0, variance = 0.0;
+    for (std::size_t j = lo; j < lo + width; ++j) {
+      const double weight = (p.position[j] - xm) / sxx;  // slope = Σ w_j y_j
+      slope += weight * p.value[j];
+      variance += weight * weight * p.standard_error[j] * p.standard_error[j];
+    }
+    g.value[i] = slope;
+    g.standard_error[i] = std::sqrt(variance);
+  }
+  return g;
+}
+
 std::vector<ZeroCrossing> zero_crossings(const Profile& p) {
   check_profile(p, 2);
   std::vector<ZeroCrossing> out;

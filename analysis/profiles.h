@@ -21,6 +21,15 @@ struct Profile {
 /// caveat when they enter a fit. Requires ≥ 2 strips, increasing x.
 Profile central_gradient(const Profile& profile);
 
+/// Derivative from a local straight-line fit over the 2h + 1 strips centred on each strip (the
+/// window is shifted inward at the ends, keeping 2h + 1 points), unweighted, with the error
+/// propagated from the strip errors. Its noise is √(3/(h(h+1)(2h+1))) of the strip noise per unit
+/// spacing — for h = 2, 0.32/Δx against 0.71/Δx for central differences — which matters when the
+/// gradient enters a regression as the regressor (errors in variables bias the slope low by
+/// Var(noise)/Var(gradient)); curvature within the window biases it by O(h²Δx² y‴). Requires
+/// ≥ 2h + 1 strips, h ≥ 1.
+Profile windowed_gradient(const Profile& profile, std::size_t half_window);
+
 /// A zero of a profile located by linear interpolation between two strips of opposite sign.
 struct ZeroCrossing {
   double position = 0.0;        ///< x0 = x_i + (x_{i+1} − x_i) y_i/(y_i − y_{i+1})

@@ -5,6 +5,7 @@ add_executable(grainflow
   command_analyze.cpp
   command_onset.cpp
   command_render.cpp
+  analyze_input.cpp
   analyze_output.cpp
   analyze_haff.cpp
   analyze_frames.cpp

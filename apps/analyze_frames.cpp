@@ -88,13 +88,29 @@ Table make_frame_table(const std::string& name) {
 }
 
 void add_frame_row(Table& table, std::size_t frame_index, const FrameDiagnostics& d) {
-  table.add_row({static_cast<double>(frame_index), d.time, d.tau, d.temperature, static_cast<double>(d.cell_count),
-                 d.cell_side, d.density_mean, d.density_std, d.density_max, d.solid_fraction_max,
-                 d.clusters.inhomogeneity_index, d.clusters.inhomogeneity_index_bulk, d.clusters.count_threshold,
+  table.add_row({static_cast<double>(frame_index),
+                 d.time,
+                 d.tau,
+                 d.temperature,
+                 static_cast<double>(d.cell_count),
+                 d.cell_side,
+                 d.density_mean,
+                 d.density_std,
+                 d.density_max,
+                 d.solid_fraction_max,
+                 d.clusters.inhomogeneity_index,
+                 d.clusters.inhomogeneity_index_bulk,
+                 d.clusters.count_threshold,
                  d.dense_solid_fraction,
-                 static_cast<double>(d.clusters.cluster_count), d.clusters.largest_cluster_fraction,
-                 d.clustered_fraction, d.modes.mean_relative_energy, d.transverse_energy_max, d.structure.mean,
-                 d.structure_factor_max, d.flow_energy_fraction, d.flow_energy_noise});
+                 static_cast<double>(d.clusters.cluster_count),
+                 d.clusters.largest_cluster_fraction,
+                 d.clustered_fraction,
+                 d.modes.mean_relative_energy,
+                 d.transverse_energy_max,
+                 d.structure.mean,
+                 d.structure_factor_max,
+                 d.flow_energy_fraction,
+                 d.flow_energy_noise});
 }
 
 }  // namespace grainflow::cli

@@ -27,29 +27,29 @@ namespace grainflow::cli {
 inline constexpr double default_vortex_threshold = 20.0;
 
 struct FrameDiagnosticsOptions {
-  analysis::DensityFieldOptions field;     ///< cell side (default 2σ)
-  analysis::ClusterOptions clusters;       ///< threshold in noise units (default 4)
+  analysis::DensityFieldOptions field;  ///< cell side (default 2σ)
+  analysis::ClusterOptions clusters;    ///< threshold in noise units (default 4)
 };
 
 struct FrameDiagnostics {
   double time = 0.0;
   double tau = 0.0;
-  double temperature = 0.0;          ///< T of the peculiar velocities (global mean removed)
+  double temperature = 0.0;  ///< T of the peculiar velocities (global mean removed)
   std::size_t cell_count = 0;
-  double cell_side = 0.0;            ///< geometric mean of the cell sides, σ
-  double density_mean = 0.0;         ///< ⟨n_c⟩, σ^−d
-  double density_std = 0.0;          ///< std of n_c over cells
-  double density_max = 0.0;          ///< max n_c
-  double solid_fraction_max = 0.0;   ///< max n_c × particle volume
+  double cell_side = 0.0;           ///< geometric mean of the cell sides, σ
+  double density_mean = 0.0;        ///< ⟨n_c⟩, σ^−d
+  double density_std = 0.0;         ///< std of n_c over cells
+  double density_max = 0.0;         ///< max n_c
+  double solid_fraction_max = 0.0;  ///< max n_c × particle volume
   analysis::ClusterResult clusters;
   double dense_solid_fraction = 0.0;  ///< solid fraction a cell needs to count as dense (count threshold × v_p/V_c)
-  double clustered_fraction = 0.0;   ///< particles in any cluster / N
+  double clustered_fraction = 0.0;    ///< particles in any cluster / N
   analysis::TransverseModes modes;
   double transverse_energy_max = 0.0;  ///< max over axes of the relative energy
   analysis::StructureFactor structure;
   double structure_factor_max = 0.0;
   double flow_energy_fraction = 0.0;
-  double flow_energy_noise = 0.0;    ///< homogeneous floor M_occupied/N
+  double flow_energy_noise = 0.0;  ///< homogeneous floor M_occupied/N
 };
 
 /// Throws std::invalid_argument for frames the analysis cannot handle (no particles, T = 0).

@@ -43,7 +43,6 @@ HaffAnalysis analyze_haff_series(int dimension, double restitution, double packi
   a.dimension = dimension;
   a.restitution = restitution;
   a.packing_fraction = packing_fraction;
-  a.onset_threshold = options.onset.threshold;
   a.onset_persistence = options.onset.persistence_span;
   if (sonine.size() != tau.size()) sonine.assign(tau.size(), nan);
   // Keep strictly increasing τ with T > 0: a run stopped by the collapse guard samples its last
@@ -68,19 +67,49 @@ HaffAnalysis analyze_haff_series(int dimension, double restitution, double packi
 
   const double window_end = std::min(options.fit_max, a.tau.back());
   if (!(window_end > options.fit_min))
-    throw std::invalid_argument("the fit window [" + format_value(options.fit_min) + ", " +
-                                format_value(options.fit_max) + "] lies beyond the run, which ends at τ = " +
-                                format_value(a.tau.back()) + " (lower --fit-min or run longer)");
-  const auto in_window = std::count_if(a.tau.begin(), a.tau.end(),
-                                       [&](double t) { return t >= options.fit_min && t <= window_end; });
+    throw std::invalid_argument(
+        "the fit window [" + format_value(options.fit_min) + ", " + format_value(options.fit_max) +
+        "] lies beyond the run, which ends at τ = " + format_value(a.tau.back()) + " (lower --fit-min or run longer)");
+  const auto in_window =
+      std::count_if(a.tau.begin(), a.tau.end(), [&](double t) { return t >= options.fit_min && t <= window_end; });
   if (in_window < 3)
-    throw std::invalid_argument("the fit window τ ∈ [" + format_value(options.fit_min) + ", " + format_value(window_end) +
-                                "] holds " + std::to_string(in_window) +
+    throw std::invalid_argument("the fit window τ ∈ [" + format_value(options.fit_min) + ", " +
+                                format_value(window_end) + "] holds " + std::to_string(in_window) +
                                 " samples; at least 3 are needed (widen the window or sample more often)");
   a.fit = analysis::fit_haff(a.tau, a.temperature, options.fit_min, window_end);
-  a.relative_deviation =
-      a.slope_theory != 0.0 ? (a.fit.slope - a.slope_theory) / std::abs(a.slope_theory) : nan;
-  a.onset = analysis::detect_haff_onset(a.tau, a.temperature, a.fit, options.onset);
+  a.relative_deviation = a.slope_theory != 0.0 ? (a.fit.slope - a.slope_theory) / std::abs(a.slope_theory) : nan;
+  // Random-walk noise of ln T about the fit (see default_noise_multiple).
+  {
+    const std::vector<double> dev = analysis::haff_deviation(a.tau, a.temperature, a.fit);
+    double sum = 0.0, span = 0.0;
+    for (std::size_t i = 0; i + 1 < n; ++i) {
+      if (a.tau[i] < a.fit.window_begin || a.tau[i + 1] > a.fit.window_end) continue;
+      sum += (dev[i + 1] - dev[i]) * (dev[i + 1] - dev[i]);
+      span += a.tau[i + 1] - a.tau[i];
+    }
+    a.log_temperature_diffusion = span > 0.0 ? sum / span : 0.0;
+  }
+  const double width = a.fit.window_end - a.fit.window_begin;
+  const double middle = 0.5 * (a.fit.window_end + a.fit.window_begin);
+  const auto noise = [&](double tau) {
+    const double d = a.log_temperature_diffusion;
+    const double beyond = std::max(0.0, tau - a.fit.window_end);
+    return std::sqrt(a.fit.residual_rms * a.fit.residual_rms + d * beyond +
+                     1.2 * d / width * (tau - middle) * (tau - middle));
+  };
+  analysis::HaffOnsetOptions onset_options = options.onset;
+  onset_options.threshold = std::max(options.onset.threshold, options.noise_multiple * a.fit.residual_rms);
+  a.onset = analysis::detect_haff_onset(a.tau, a.temperature, a.fit, onset_options);
+  // Raise the threshold to the noise level at the detected onset until the two agree; the onset
+  // moves later with every raise, so this ends (at the latest when no onset is left).
+  for (int iteration = 0; a.onset && options.noise_multiple > 0.0 && iteration < 100; ++iteration) {
+    const double needed = std::max(options.onset.threshold, options.noise_multiple * noise(a.onset->tau));
+    if (needed <= onset_options.threshold * (1.0 + 1e-6)) break;
+    onset_options.threshold = needed;
+    a.onset = analysis::detect_haff_onset(a.tau, a.temperature, a.fit, onset_options);
+  }
+  a.onset_threshold = onset_options.threshold;
+  a.noise_at_end = noise(a.tau.back());
   if (a.onset) a.onset_time = a.time[a.onset->index];
 
   // ζ only where the gas is still homogeneous: up to the δ/2 crossing that opens the onset bracket.
@@ -148,9 +177,8 @@ Table haff_table(const HaffAnalysis& a) {
     const double dev = std::log(a.temperature[i]) - line;
     const bool used = a.tau[i] >= a.fit.window_begin && a.tau[i] <= a.fit.window_end;
     const double haff_t = zeta0 > 0.0 ? analysis::haff_temperature(a.time[i], t0, zeta0) : t0;
-    t.add_row({a.tau[i], a.time[i], a.temperature[i], t0 * std::exp(a.slope_theory * a.tau[i]), haff_t,
-               std::exp(line), dev, std::expm1(dev), used ? 1.0 : 0.0, a.cooling_rate[i], a.cooling_rate_enskog[i],
-               a.sonine[i]});
+    t.add_row({a.tau[i], a.time[i], a.temperature[i], t0 * std::exp(a.slope_theory * a.tau[i]), haff_t, std::exp(line),
+               dev, std::expm1(dev), used ? 1.0 : 0.0, a.cooling_rate[i], a.cooling_rate_enskog[i], a.sonine[i]});
   }
   return t;
 }
@@ -174,7 +202,11 @@ Summary haff_summary(const HaffAnalysis& a) {
   s.add("onset_detected", a.onset ? 1.0 : 0.0, "1", "1 if T left the fitted line persistently after the window");
   const double nan = std::numeric_limits<double>::quiet_NaN();
   const auto& o = a.onset;
-  s.add("onset_threshold", a.onset_threshold, "1", "delta on ln T - fit (0.05: T 5% above the Haff line)");
+  s.add("onset_threshold", a.onset_threshold, "1",
+        "delta_eff = max(--threshold, --noise-multiple x residual_rms) on ln T - fit");
+  s.add("log_temperature_diffusion", a.log_temperature_diffusion, "1/(collisions per particle)",
+        "D: mean squared increment of ln T - fit per collision per particle in the window");
+  s.add("noise_at_end", a.noise_at_end, "1", "sigma_noise of ln T - fit at the last sample");
   s.add("onset_persistence", a.onset_persistence, "collisions per particle", "span the deviation must persist");
   s.add("onset_tau", o ? o->tau : nan, "collisions per particle", "first persistent ln T - fit > delta");
   s.add("onset_tau_lower", o ? o->tau_lower : nan, "collisions per particle", "first persistent crossing of delta/2");

@@ -20,17 +20,31 @@ namespace grainflow::cli {
 inline constexpr double default_fit_min = 10.0;
 inline constexpr double default_fit_max = 150.0;
 
+/// Default noise multiple k of the onset threshold. ln T of a finite system is a random walk about
+/// Haff's line: it integrates the fluctuations of the cooling rate (relative size ~ 1/√N), so the
+/// deviation from a line fitted on a window of width W spreads with the distance from it:
+///   σ_noise²(τ) = r² + D (τ − τ_end) + (6D/(5W)) (τ − τ_mid)²,
+/// r the rms residual in the window, D = ⟨(Δ residual)²⟩/Δτ the diffusion of ln T measured from
+/// successive samples in the window (≈ 0.02/N per collision per particle at φ = 0.3, e = 0.85), and
+/// 6D/(5W) the variance of a least-squares slope fitted to a random walk. The threshold applied is
+/// δ_eff = max(δ, k σ_noise(τ_on)), found by iterating the detector until τ_on is consistent with its
+/// own threshold. With k = 3 a homogeneous N = 256 box (σ_noise ≈ 0.2 at τ = 150 for W = 30) is no
+/// longer flagged by the fixed 5% rule, while a growing vortex (ln T − fit rising to 1–10 in
+/// N ≥ 1000 boxes) still is. k = 0 gives the plain fixed-δ detector of analysis/haff.h.
+inline constexpr double default_noise_multiple = 3.0;
+
 struct HaffOptions {
-  double fit_min = default_fit_min;  ///< τ_min of the fit window
-  double fit_max = default_fit_max;  ///< τ_max of the fit window (clipped to the last sample)
-  analysis::HaffOnsetOptions onset;  ///< threshold δ on ln T − fit and persistence span
+  double fit_min = default_fit_min;                ///< τ_min of the fit window
+  double fit_max = default_fit_max;                ///< τ_max of the fit window (clipped to the last sample)
+  analysis::HaffOnsetOptions onset;                ///< threshold δ on ln T − fit and persistence span
+  double noise_multiple = default_noise_multiple;  ///< k in δ_eff = max(δ, k σ_noise(τ_on))
 };
 
 /// The cooling series of a run and what the Haff analysis makes of it.
 struct HaffAnalysis {
   int dimension = 3;
-  double restitution = 1.0;       ///< e
-  double packing_fraction = 0.0;  ///< φ
+  double restitution = 1.0;         ///< e
+  double packing_fraction = 0.0;    ///< φ
   std::vector<double> tau;          ///< collisions per particle of each sample
   std::vector<double> time;         ///< t, σ√(m/T_ref)
   std::vector<double> temperature;  ///< T, T_ref
@@ -43,9 +57,11 @@ struct HaffAnalysis {
   analysis::HaffFit fit;                 ///< fitted on [fit.window_begin, fit.window_end]
   double relative_deviation = 0.0;       ///< (s_fit − s_theory)/|s_theory|; NaN for e = 1
   std::optional<analysis::HaffOnset> onset;
-  double onset_time = 0.0;               ///< t at τ_on (if onset)
-  double onset_threshold = 0.0;          ///< δ used
-  double onset_persistence = 0.0;        ///< persistence span used
+  double onset_time = 0.0;                 ///< t at τ_on (if onset)
+  double onset_threshold = 0.0;            ///< δ_eff used = max(δ, k σ_noise(τ_on))
+  double log_temperature_diffusion = 0.0;  ///< D of ln T about the fit, per collision per particle
+  double noise_at_end = 0.0;               ///< σ_noise at the last sample
+  double onset_persistence = 0.0;          ///< persistence span used
 
   /// Measured ζ = −d ln T/dt (central differences), per sample up to the onset; NaN after it.
   std::vector<double> cooling_rate;
@@ -53,14 +69,14 @@ struct HaffAnalysis {
   double cooling_ratio_mean = 0.0;          ///< mean of ζ/ζ_Enskog over τ ∈ [fit_min, τ_on)
   double cooling_ratio_error = 0.0;         ///< block-average standard error of that mean
   std::size_t cooling_ratio_samples = 0;
-  double sonine_measured = 0.0;             ///< mean measured a2 over the same samples (NaN if none)
+  double sonine_measured = 0.0;  ///< mean measured a2 over the same samples (NaN if none)
 };
 
 /// Analyses a cooling series. Throws std::invalid_argument if fewer than 3 samples fall in the fit
 /// window or the series is unusable.
-HaffAnalysis analyze_haff_series(int dimension, double restitution, double packing_fraction,
-                                 std::vector<double> tau, std::vector<double> time, std::vector<double> temperature,
-                                 std::vector<double> sonine, const HaffOptions& options);
+HaffAnalysis analyze_haff_series(int dimension, double restitution, double packing_fraction, std::vector<double> tau,
+                                 std::vector<double> time, std::vector<double> temperature, std::vector<double> sonine,
+                                 const HaffOptions& options);
 
 /// Reads the series of a run file (observables collisions_per_particle, temperature,
 /// velocity_kurtosis) and analyses it. Throws RunFileError for missing observables.

@@ -84,7 +84,8 @@ std::string write_csv(const Table& table, const std::string& directory) {
   }
   out << '\n';
   for (std::size_t r = 0; r < table.rows(); ++r) {
-    for (std::size_t c = 0; c < table.columns.size(); ++c) out << (c ? "," : "") << csv_number(table.columns[c].values[r]);
+    for (std::size_t c = 0; c < table.columns.size(); ++c)
+      out << (c ? "," : "") << csv_number(table.columns[c].values[r]);
     out << '\n';
   }
   close_checked(out, path);

@@ -72,8 +72,9 @@ ProfileAnalysis analyze_profiles(const RunFileReader& run, const analysis::Condu
   a.has_strips = run.has_observable(st::number_density);
   s.add("has_strip_profiles", a.has_strips ? 1.0 : 0.0, "1", "1 if the run file has /observables/strips");
   if (!a.has_strips) {
-    a.notes.push_back("this run file has no strip profiles (/observables/strips is missing; it was written by a "
-                      "grainflow without the strip observer): only the wall heat fluxes are reported");
+    a.notes.push_back(
+        "this run file has no strip profiles (/observables/strips is missing; it was written by a "
+        "grainflow without the strip observer): only the wall heat fluxes are reported");
     return a;
   }
 
@@ -138,8 +139,9 @@ ProfileAnalysis analyze_profiles(const RunFileReader& run, const analysis::Condu
                p.heat_flux.standard_error[k], p.dissipation_rate.value[k], p.force_work.value[k],
                p.temperature_gradient.value[k], p.temperature_gradient.standard_error[k], p.density_gradient.value[k],
                p.density_gradient.standard_error[k], p.mean_free_path[k], p.bulk[k] ? 1.0 : 0.0,
-               gd99 ? p.heat_flux_navier_stokes.value[k] : nan, gd99 ? p.heat_flux_navier_stokes.standard_error[k] : nan,
-               gd99 ? p.conductivity_gd99[k] : nan, gd99 ? p.diffusive_heat_gd99[k] : nan});
+               gd99 ? p.heat_flux_navier_stokes.value[k] : nan,
+               gd99 ? p.heat_flux_navier_stokes.standard_error[k] : nan, gd99 ? p.conductivity_gd99[k] : nan,
+               gd99 ? p.diffusive_heat_gd99[k] : nan});
   }
   Table& pl = a.planes;
   pl.add_column("x", "sigma", "strip edge (plane) position");

@@ -49,7 +49,8 @@ StressAnalysis analyze_stress(const RunFileReader& run, std::size_t block_count)
   for (std::size_t i = 0; i < dd; ++i)
     for (std::size_t j = i + 1; j < dd; ++j) components.emplace_back(i, j);
   for (const auto& [i, j] : components)
-    t.add_column(std::string("P_") + axes[i] + axes[j], p_unit, "pressure tensor, kinetic + collisional, interval mean");
+    t.add_column(std::string("P_") + axes[i] + axes[j], p_unit,
+                 "pressure tensor, kinetic + collisional, interval mean");
   t.add_column("p", p_unit, "trace(P)/D");
   t.add_column("p_reduced", "1", "p/(n T)");
   if (shear) {
@@ -98,13 +99,15 @@ StressAnalysis analyze_stress(const RunFileReader& run, std::size_t block_count)
   s.add("restitution", c.restitution, "1", "e");
   s.add_text("steady_series", a.steady_series, "column on which MSER-5 located the end of the transient");
   s.add("transient_end_row", static_cast<double>(a.transient_end), "1", "first row of stress.csv in the steady part");
-  s.add("transient_end_tau", column("tau")[a.transient_end], "collisions per particle", "tau where the steady part starts");
+  s.add("transient_end_tau", column("tau")[a.transient_end], "collisions per particle",
+        "tau where the steady part starts");
   s.add("transient_end_reliable", end.reliable ? 1.0 : 0.0, "1",
         "0 if the MSER minimum sat at the edge of its search range (run probably too short)");
   s.add("steady_samples", static_cast<double>(t.rows() - a.transient_end), "1", "rows averaged");
   for (const auto& col : t.columns) {
     if (col.name == "tau" || col.name == "t") continue;
-    const std::vector<double> steady(col.values.begin() + static_cast<std::ptrdiff_t>(a.transient_end), col.values.end());
+    const std::vector<double> steady(col.values.begin() + static_cast<std::ptrdiff_t>(a.transient_end),
+                                     col.values.end());
     const analysis::BlockAverage b = analysis::block_average(steady, block_count);
     s.add(col.name + "_mean", b.mean, col.unit, "block average over the steady part");
     s.add(col.name + "_error", b.standard_error, col.unit, std::to_string(block_count) + "-block standard error");

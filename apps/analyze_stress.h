@@ -12,10 +12,10 @@ namespace grainflow::cli {
 struct StressAnalysis {
   Table series{"stress"};  ///< one row per sample interval
   Summary summary;
-  std::string steady_series;        ///< which column the transient end was detected on
-  std::size_t transient_end = 0;    ///< first steady row of `series`
+  std::string steady_series;      ///< which column the transient end was detected on
+  std::size_t transient_end = 0;  ///< first steady row of `series`
   bool transient_reliable = true;
-  std::vector<std::string> notes;   ///< lines for the stdout summary
+  std::vector<std::string> notes;  ///< lines for the stdout summary
 };
 
 /// Reads /observables/pressure_tensor, temperature and collisions_per_particle. Steady part: MSER-5

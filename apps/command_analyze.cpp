@@ -1,6 +1,6 @@
 // grainflow analyze {haff,clusters,fields,stress,profiles} RUN.h5 [-o DIR] [options]
-#include <boost/program_options.hpp>
 #include <algorithm>
+#include <boost/program_options.hpp>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -11,6 +11,7 @@
 
 #include "apps/analyze_frames.h"
 #include "apps/analyze_haff.h"
+#include "apps/analyze_input.h"
 #include "apps/analyze_output.h"
 #include "apps/analyze_profiles.h"
 #include "apps/analyze_stress.h"
@@ -29,6 +30,11 @@ group /results/<analysis>, replacing an earlier group of that name; the run file
              haff.csv: tau [collisions per particle], t, T, T_haff_tau (T(0) exp(s_theory tau),
              s_theory = kinetic_theory haff_slope with the Sonine a2), T_haff_t (T(0)/(1+t/t0)^2),
              T_fit, deviation (ln T - fit), relative_deviation (T/T_fit - 1), in_fit_window,
+             (onset: first tau after the window where ln T - fit stays above max(delta, k sigma_noise)
+             for --persistence; sigma_noise^2 = r^2 + D (tau - tau_end) + 6D/(5W) (tau - tau_mid)^2,
+             the random walk of ln T (D from the window's increments, W its width, r its rms
+             residual) and the error of the extrapolated slope; delta = --threshold,
+             k = --noise-multiple),
              zeta (measured -dlnT/dt, only up to the onset), zeta_enskog, a2.
              haff_summary.csv: theory and fitted slope, relative deviation, fit window, onset
              tau with bracket [tau(delta/2), tau(2 delta)], break point and noise uncertainty,
@@ -36,7 +42,8 @@ group /results/<analysis>, replacing an earlier group of that name; the run file
   clusters   per snapshot: density field, clusters, vortex modes (physics.md §3.3).
              clusters.csv (one row per frame): frame, t, tau, T, cells, cell_side, density_mean,
              density_std, density_max, solid_fraction_max, inhomogeneity_index (Var N_c/Var_hom),
-             inhomogeneity_index_bulk, count_threshold, cluster_count, largest_cluster_fraction,
+             inhomogeneity_index_bulk, count_threshold, dense_solid_fraction (the cell solid fraction
+             a dense cell needs), cluster_count, largest_cluster_fraction,
              clustered_fraction, transverse_energy_mean/max (1 = noise), structure_factor_mean/max
              (S at k = 2 pi/L), flow_energy_fraction, flow_energy_noise.
              cluster_sizes.csv: frame, tau, rank, cells, particles, particle_fraction.
@@ -99,23 +106,27 @@ int run_haff(const Parsed& p, const RunFileReader& run) {
   std::printf("Haff analysis of %s (%s, D = %d, N = %lld, phi = %g, e = %g)\n", p.run_path.c_str(),
               to_string(run.config().geometry).c_str(), a.dimension, static_cast<long long>(run.config().particles),
               a.packing_fraction, a.restitution);
-  std::printf("  slope d lnT/d tau: fit %s ± %s on tau in [%g, %g] (%zu samples); theory %s (Maxwellian %s); "
-              "relative deviation %s\n",
-              format_value(a.fit.slope, 5).c_str(), format_value(a.fit.slope_standard_error, 2).c_str(),
-              a.fit.window_begin, a.fit.window_end, a.fit.point_count, format_value(a.slope_theory, 5).c_str(),
-              format_value(a.slope_theory_maxwellian, 5).c_str(), format_value(a.relative_deviation, 3).c_str());
+  std::printf(
+      "  slope d lnT/d tau: fit %s ± %s on tau in [%g, %g] (%zu samples); theory %s (Maxwellian %s); "
+      "relative deviation %s\n",
+      format_value(a.fit.slope, 5).c_str(), format_value(a.fit.slope_standard_error, 2).c_str(), a.fit.window_begin,
+      a.fit.window_end, a.fit.point_count, format_value(a.slope_theory, 5).c_str(),
+      format_value(a.slope_theory_maxwellian, 5).c_str(), format_value(a.relative_deviation, 3).c_str());
   if (a.onset) {
     const auto& o = *a.onset;
-    std::printf("  onset: T leaves the fit by more than %g in ln T at tau = %s (bracket %s … %s%s), t = %s",
-                a.onset_threshold, format_value(o.tau).c_str(), format_value(o.tau_lower).c_str(),
-                format_value(o.tau_upper).c_str(), o.upper_reached ? "" : ", 2δ never reached",
-                format_value(a.onset_time).c_str());
+    std::printf("  onset: ln T stays above the fit by more than %s at tau = %s (bracket %s … %s%s), t = %s",
+                format_value(a.onset_threshold, 3).c_str(), format_value(o.tau).c_str(),
+                format_value(o.tau_lower).c_str(), format_value(o.tau_upper).c_str(),
+                o.upper_reached ? "" : ", 2δ never reached", format_value(a.onset_time).c_str());
     if (o.break_tau) std::printf("; break point %s", format_value(*o.break_tau).c_str());
     if (o.noise_uncertainty) std::printf(" ± %s (noise)", format_value(*o.noise_uncertainty, 2).c_str());
     std::printf("\n");
   } else {
-    std::printf("  onset: none — T stays within %g of the fitted line (in ln T) up to tau = %s\n", a.onset_threshold,
-                format_value(a.tau.back()).c_str());
+    std::printf(
+        "  onset: none up to tau = %s — ln T never stays above the fit by more than max(%g, %g × noise); "
+        "the noise sigma of ln T about the fit grows to %s at the end of the run\n",
+        format_value(a.tau.back()).c_str(), p.haff.onset.threshold, p.haff.noise_multiple,
+        format_value(a.noise_at_end, 3).c_str());
   }
   std::printf("  cooling rate up to the onset: zeta/zeta_Enskog = %s ± %s (%zu samples); a2 measured %s, theory %s\n",
               format_value(a.cooling_ratio_mean).c_str(), format_value(a.cooling_ratio_error, 2).c_str(),
@@ -188,7 +199,8 @@ int run_frames(const Parsed& p, const RunFileReader& run) {
   Summary s;
   s.add("frames", static_cast<double>(run.frame_count()), "1", "snapshots analysed");
   s.add("cell_side_target", p.frames.field.cell_side, "sigma", "--cell-side");
-  s.add("threshold_sigmas", p.frames.clusters.threshold_sigmas, "1", "--threshold-sigmas: dense if N_c > <N> + k sqrt(Var_hom)");
+  s.add("threshold_sigmas", p.frames.clusters.threshold_sigmas, "1",
+        "--threshold-sigmas: dense if N_c > <N> + k sqrt(Var_hom)");
   s.add("vortex_threshold", p.vortex_threshold, "1", "--vortex-threshold on the transverse relative energy");
   s.add("first_cluster_tau", first_cluster_tau, "collisions per particle", "first frame with a cluster (nan: none)");
   s.add("first_vortex_tau", first_vortex_tau, "collisions per particle",
@@ -207,13 +219,15 @@ int run_frames(const Parsed& p, const RunFileReader& run) {
     write_outputs(p, {&frames, &modes}, s, "fields_summary");
 
   std::printf("%s analysis of %s: %zu frames, tau %s … %s\n", p.analysis.c_str(), p.run_path.c_str(), run.frame_count(),
-              format_value(frames.columns[2].values.front()).c_str(), format_value(frames.columns[2].values.back()).c_str());
+              format_value(frames.columns[2].values.front()).c_str(),
+              format_value(frames.columns[2].values.back()).c_str());
   if (std::isnan(first_cluster_tau))
-    std::printf("  clusters: none detected (largest inhomogeneity index %s; a %s-sigma cell is dense above solid "
-                "fraction %s%s)\n",
-                format_value(max_inhomogeneity, 3).c_str(), format_value(p.frames.field.cell_side, 3).c_str(),
-                format_value(dense_solid_fraction, 3).c_str(),
-                dense_solid_fraction > 0.55 ? ", near close packing: try a larger --cell-side" : "");
+    std::printf(
+        "  clusters: none detected (largest inhomogeneity index %s; a %s-sigma cell is dense above solid "
+        "fraction %s%s)\n",
+        format_value(max_inhomogeneity, 3).c_str(), format_value(p.frames.field.cell_side, 3).c_str(),
+        format_value(dense_solid_fraction, 3).c_str(),
+        dense_solid_fraction > 0.55 ? ", near close packing: try a larger --cell-side" : "");
   else
     std::printf("  clusters: first at tau = %s; up to %zu clusters, largest holds %s of the particles\n",
                 format_value(first_cluster_tau).c_str(), max_clusters, format_value(max_largest, 3).c_str());
@@ -282,9 +296,11 @@ int run_profiles(const Parsed& p, const RunFileReader& run) {
                 format_value(value("strip_width"), 3).c_str(), format_value(value("steady_from_tau")).c_str(),
                 format_value(value("steady_samples")).c_str());
     std::printf("  balances: P_xx non-uniformity %s, energy %s (relative)\n",
-                format_value(value("pressure_nonuniformity"), 2).c_str(), format_value(value("energy_balance_error"), 2).c_str());
+                format_value(value("pressure_nonuniformity"), 2).c_str(),
+                format_value(value("energy_balance_error"), 2).c_str());
     std::printf("  Fourier k = %s ± %s; two-coefficient k = %s ± %s, mu = %s ± %s (condition %s, dAIC %s)\n",
-                format_value(value("fourier_conductivity")).c_str(), format_value(value("fourier_conductivity_error"), 2).c_str(),
+                format_value(value("fourier_conductivity")).c_str(),
+                format_value(value("fourier_conductivity_error"), 2).c_str(),
                 format_value(value("two_coefficient_conductivity")).c_str(),
                 format_value(value("two_coefficient_conductivity_error"), 2).c_str(),
                 format_value(value("two_coefficient_diffusive_heat")).c_str(),
@@ -297,7 +313,8 @@ int run_profiles(const Parsed& p, const RunFileReader& run) {
                   format_value(value("navier_stokes_layer_error"), 3).c_str());
   }
   if (!std::isnan(value("wall_heat_flux_cold_mean")))
-    std::printf("  wall heat flux: cold %s ± %s, hot %s ± %s\n", format_value(value("wall_heat_flux_cold_mean")).c_str(),
+    std::printf("  wall heat flux: cold %s ± %s, hot %s ± %s\n",
+                format_value(value("wall_heat_flux_cold_mean")).c_str(),
                 format_value(value("wall_heat_flux_cold_error"), 2).c_str(),
                 format_value(value("wall_heat_flux_hot_mean")).c_str(),
                 format_value(value("wall_heat_flux_hot_error"), 2).c_str());
@@ -309,8 +326,7 @@ int run_profiles(const Parsed& p, const RunFileReader& run) {
 
 int command_analyze(const std::vector<std::string>& args) {
   Parsed p;
-  po::options_description opts(
-      "grainflow analyze {haff|clusters|fields|stress|profiles} RUN.h5 [options]\n\noptions");
+  po::options_description opts("grainflow analyze {haff|clusters|fields|stress|profiles} RUN.h5 [options]\n\noptions");
   opts.add_options()("help,h", "show this help")(
       "output,o", po::value<std::string>(&p.output),
       "output directory DIR (default: beside RUN.h5, RUN's stem + \"_analysis\"); created if needed")(
@@ -318,9 +334,13 @@ int command_analyze(const std::vector<std::string>& args) {
       "haff: start of the fit window in collisions per particle")(
       "fit-max", po::value<double>(&p.haff.fit_max)->default_value(default_fit_max),
       "haff: end of the fit window (clipped to the last sample)")(
-      "threshold", po::value<double>(&p.haff.onset.threshold)->default_value(analysis::default_onset_threshold),
+      "threshold", po::value<double>(&p.haff.onset.threshold)->default_value(analysis::default_onset_threshold, "0.05"),
       "haff: onset threshold delta on ln T - fit (0.05: T 5% above the fitted line)")(
-      "persistence", po::value<double>(&p.haff.onset.persistence_span)->default_value(analysis::default_persistence_span),
+      "noise-multiple", po::value<double>(&p.haff.noise_multiple)->default_value(default_noise_multiple),
+      "haff: k in the threshold max(delta, k sigma_noise(tau)), sigma_noise the random-walk spread of ln T about the "
+      "fit (0: fixed delta)")(
+      "persistence",
+      po::value<double>(&p.haff.onset.persistence_span)->default_value(analysis::default_persistence_span),
       "haff: collisions per particle the deviation must persist")(
       "cell-side", po::value<double>(&p.frames.field.cell_side)->default_value(analysis::default_cell_side),
       "clusters, fields: target cell side of the density field, sigma (at phi >~ 0.3 a 2-sigma cell must be "
@@ -329,15 +349,16 @@ int command_analyze(const std::vector<std::string>& args) {
       po::value<double>(&p.frames.clusters.threshold_sigmas)->default_value(analysis::default_threshold_sigmas),
       "clusters, fields: dense-cell threshold in homogeneous-noise units")(
       "vortex-threshold", po::value<double>(&p.vortex_threshold)->default_value(default_vortex_threshold),
-      "clusters, fields: transverse-mode relative energy (noise = 1) that counts as a vortex when exceeded in two successive snapshots")(
-      "blocks", po::value<std::size_t>(&p.blocks)->default_value(10),
-      "stress, profiles: blocks for the block-average errors (>= 2)")(
+      "clusters, fields: transverse-mode relative energy (noise = 1) that counts as a vortex when exceeded in two "
+      "successive snapshots")("blocks", po::value<std::size_t>(&p.blocks)->default_value(10),
+                              "stress, profiles: blocks for the block-average errors (>= 2)")(
       "coarsen", po::value<std::size_t>(&p.conduction.coarsen)->default_value(2),
       "profiles: analysed strip = this many recorded strips (recorded at half conduction.strip_width)")(
       "steady-from", po::value<double>(&p.conduction.steady_from_tau)->default_value(-1.0),
       "profiles: first tau of the steady state (negative: MSER-5 on the total dissipation)")(
-      "knudsen-layer", po::value<double>(&p.conduction.knudsen_layer_mean_free_paths)
-                           ->default_value(analysis::default_knudsen_layer_mean_free_paths),
+      "knudsen-layer",
+      po::value<double>(&p.conduction.knudsen_layer_mean_free_paths)
+          ->default_value(analysis::default_knudsen_layer_mean_free_paths),
       "profiles: Knudsen-layer width in local mean free paths");
   po::options_description hidden;
   hidden.add_options()("analysis", po::value<std::string>(&p.analysis))("run", po::value<std::string>(&p.run_path));
@@ -374,18 +395,15 @@ int command_analyze(const std::vector<std::string>& args) {
     report_error("analyze: --blocks must be at least 2");
     return exit_bad_input;
   }
-  if (!(p.frames.field.cell_side > 0.0) || !(p.frames.clusters.threshold_sigmas >= 0.0) ||
-      !(p.haff.onset.threshold > 0.0) || !(p.haff.onset.persistence_span >= 0.0)) {
+  if (!(p.haff.noise_multiple >= 0.0) || !(p.frames.field.cell_side > 0.0) ||
+      !(p.frames.clusters.threshold_sigmas >= 0.0) || !(p.haff.onset.threshold > 0.0) ||
+      !(p.haff.onset.persistence_span >= 0.0)) {
     report_error("analyze: --cell-side and --threshold must be > 0, --threshold-sigmas and --persistence >= 0");
-    return exit_bad_input;
-  }
-  if (!std::filesystem::exists(p.run_path)) {
-    report_error("run file '" + p.run_path + "' does not exist");
     return exit_bad_input;
   }
   if (p.output.empty()) p.output = default_output_directory(p.run_path);
   try {
-    const RunFileReader run(p.run_path);
+    const RunFileReader run = open_run_file(p.run_path);
     if (p.analysis == "haff") return run_haff(p, run);
     if (p.analysis == "stress") return run_stress(p, run);
     if (p.analysis == "profiles") return run_profiles(p, run);

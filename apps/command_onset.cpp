@@ -1,6 +1,6 @@
 // grainflow onset --packing-fraction PHI --restitution E [options]: the cluster-onset diagnostic.
-#include <boost/program_options.hpp>
 #include <algorithm>
+#include <boost/program_options.hpp>
 #include <cmath>
 #include <cstdio>
 #include <iostream>
@@ -19,11 +19,14 @@ namespace {
 
 constexpr double nan = std::numeric_limits<double>::quiet_NaN();
 
-const char* const onset_help = R"(Runs homogeneous cooling (hcs) systems of every size × seed in-process (--jobs threads,
+const char* const onset_help =
+    R"(Runs homogeneous cooling (hcs) systems of every size × seed in-process (--jobs threads,
 one independent run each), analyses each run and reports per size whether and when it left the
 homogeneous state, beside the kinetic-theory critical sizes (physics.md §3):
   - Haff deviation: ln T(tau) fitted on [--fit-min, --fit-max]; onset = first tau after the window
-    where T stays more than --threshold (in ln T) above the fit for 5 collisions per particle;
+    where ln T stays above the fit by more than max(--threshold, k sigma_noise) for 5 collisions
+    per particle, sigma_noise the random-walk spread of ln T of a finite system about the fitted
+    line (k = --noise-multiple; see grainflow analyze --help);
   - vortices: transverse velocity mode at k = 2 pi/L, relative energy N m|u_perp|^2/((D-1)T)
     (noise level 1) above --vortex-threshold in two successive snapshots; its growth rate
     d ln E/d tau fitted from tau = 10 until E > 0.05 N, against 2 s_perp zeta0/omega of linear
@@ -45,6 +48,10 @@ vortex_seeds, vortex_tau_mean, max_transverse_energy, max_transverse_energy_mean
 transverse_growth_mean, transverse_growth_theory, cluster_seeds, cluster_tau_mean,
 max_largest_cluster_fraction, max_structure_factor, max_flow_energy_fraction, homogeneous
 (tau in collisions per particle; nan where not applicable).
+onset_runs.csv columns: particles, seed, box_length, tau_reached, collapsed, failed, slope_fit,
+haff_onset, onset_tau, onset_tau_lower, onset_tau_upper, break_tau, max_deviation, vortex,
+vortex_tau, max_transverse_energy, transverse_growth, cluster, cluster_tau,
+max_largest_cluster_fraction, max_structure_factor, max_flow_energy_fraction, wall_seconds.
 
 Cost: about N x collisions-per-particle / 2 collisions per run at ~4e5 collisions/s per core;
 the defaults (15 runs, 300 collisions per particle) take ~10-30 s on 2 cores.)";
@@ -118,8 +125,8 @@ int command_onset(const std::vector<std::string>& args) {
   OnsetOptions o;
   std::string sizes_text = "256,500,1000,2000,4000";
   po::options_description opts("grainflow onset --packing-fraction PHI --restitution E [options]\n\noptions");
-  opts.add_options()("help,h", "show this help")(
-      "packing-fraction", po::value<double>(&o.packing_fraction)->required(), "solid fraction phi of every run")(
+  opts.add_options()("help,h", "show this help")("packing-fraction", po::value<double>(&o.packing_fraction)->required(),
+                                                 "solid fraction phi of every run")(
       "restitution", po::value<double>(&o.restitution)->required(), "normal restitution e (< 1)")(
       "dimension", po::value<int>(&o.dimension)->default_value(3), "2 (disks) or 3 (spheres)")(
       "sizes", po::value<std::string>(&sizes_text)->default_value(sizes_text), "particle numbers N, comma separated")(
@@ -131,13 +138,17 @@ int command_onset(const std::vector<std::string>& args) {
       "collisions per particle between the snapshots used by the vortex and cluster diagnostics")(
       "jobs,j", po::value<int>(&o.jobs)->default_value(2), "runs executed at the same time (threads)")(
       "output,o", po::value<std::string>(&o.output_directory), "output directory DIR")(
-      "fit-min", po::value<double>(&o.haff.fit_min)->default_value(default_fit_min), "start of the Haff fit window, tau")(
+      "fit-min", po::value<double>(&o.haff.fit_min)->default_value(default_fit_min),
+      "start of the Haff fit window, tau")(
       "fit-max", po::value<double>(&o.haff.fit_max)->default_value(default_onset_fit_max),
       "end of the Haff fit window, tau (must close before the onset of the largest size)")(
-      "threshold", po::value<double>(&o.haff.onset.threshold)->default_value(analysis::default_onset_threshold),
+      "threshold", po::value<double>(&o.haff.onset.threshold)->default_value(analysis::default_onset_threshold, "0.05"),
       "Haff onset threshold delta on ln T - fit")(
-      "vortex-threshold", po::value<double>(&o.vortex_threshold)->default_value(default_vortex_threshold),
-      "transverse-mode relative energy (noise = 1) that counts as a vortex")(
+      "noise-multiple", po::value<double>(&o.haff.noise_multiple)->default_value(default_noise_multiple),
+      "k in the threshold max(delta, k sigma_noise(tau)), sigma_noise the random-walk spread of ln T about the fit (0: "
+      "fixed delta)")("vortex-threshold",
+                      po::value<double>(&o.vortex_threshold)->default_value(default_vortex_threshold),
+                      "transverse-mode relative energy (noise = 1) that counts as a vortex")(
       "cell-side", po::value<double>(&o.frames.field.cell_side)->default_value(default_onset_cell_side),
       "cell side of the density field for the cluster diagnostic, sigma")(
       "tc-time", po::value<double>(&o.tc_time)->default_value(0.0), "TC-model contact duration (0: off), for low e")(
@@ -166,10 +177,11 @@ int command_onset(const std::vector<std::string>& args) {
     report_error("onset: --restitution must be < 1: elastic spheres do not cool");
     return exit_bad_input;
   }
-  if (!(o.frames.field.cell_side > 0.0) || !(o.snapshot_interval > 0.0) || !(o.haff.fit_max > o.haff.fit_min) || !(o.haff.onset.threshold > 0.0) ||
-      !(o.collisions_per_particle > o.haff.fit_max)) {
-    report_error("onset: need --cell-side > 0, --snapshot-interval > 0, --fit-max > --fit-min, --threshold > 0 and "
-                 "--collisions-per-particle > --fit-max");
+  if (!(o.frames.field.cell_side > 0.0) || !(o.snapshot_interval > 0.0) || !(o.haff.fit_max > o.haff.fit_min) ||
+      !(o.haff.onset.threshold > 0.0) || !(o.collisions_per_particle > o.haff.fit_max)) {
+    report_error(
+        "onset: need --cell-side > 0, --snapshot-interval > 0, --fit-max > --fit-min, --threshold > 0 and "
+        "--collisions-per-particle > --fit-max");
     return exit_bad_input;
   }
   if (o.output_directory.empty()) {
@@ -193,38 +205,73 @@ int command_onset(const std::vector<std::string>& args) {
   // Kinetic theory (3D only).
   std::optional<analysis::CriticalLengths> critical;
   if (o.dimension == 3) critical = analysis::critical_lengths(o.packing_fraction, o.restitution);
-  const auto critical_size = [&](double length) { return o.packing_fraction * std::pow(length, 3) / (3.14159265358979323846 / 6.0); };
+  const auto critical_size = [&](double length) {
+    return o.packing_fraction * std::pow(length, 3) / (3.14159265358979323846 / 6.0);
+  };
 
   std::fprintf(stderr, "onset: %zu sizes × %d seeds, %g collisions per particle, %d jobs → %s\n", o.sizes.size(),
                o.seeds, o.collisions_per_particle, o.jobs, o.output_directory.c_str());
   const std::vector<OnsetRun> runs = run_onset_study(o, print_finished);
 
   Table per_run("onset_runs");
-  for (const char* c : {"particles", "seed", "box_length", "tau_reached", "collapsed", "failed", "slope_fit",
-                        "haff_onset", "onset_tau", "onset_tau_lower", "onset_tau_upper", "break_tau", "max_deviation",
-                        "vortex", "vortex_tau", "max_transverse_energy", "transverse_growth", "cluster", "cluster_tau",
-                        "max_largest_cluster_fraction", "max_structure_factor", "max_flow_energy_fraction",
+  for (const char* c : {"particles",
+                        "seed",
+                        "box_length",
+                        "tau_reached",
+                        "collapsed",
+                        "failed",
+                        "slope_fit",
+                        "haff_onset",
+                        "onset_tau",
+                        "onset_tau_lower",
+                        "onset_tau_upper",
+                        "break_tau",
+                        "max_deviation",
+                        "vortex",
+                        "vortex_tau",
+                        "max_transverse_energy",
+                        "transverse_growth",
+                        "cluster",
+                        "cluster_tau",
+                        "max_largest_cluster_fraction",
+                        "max_structure_factor",
+                        "max_flow_energy_fraction",
                         "wall_seconds"}) {
     const std::string name = c;
-    const std::string unit = name == "box_length"                                       ? "sigma"
-                             : name == "wall_seconds"                                   ? "s"
-                             : name.find("tau") != std::string::npos                    ? "collisions per particle"
-                             : name == "transverse_growth"                              ? "1/(collisions per particle)"
-                                                                                        : "1";
+    const std::string unit = name == "box_length"                    ? "sigma"
+                             : name == "wall_seconds"                ? "s"
+                             : name.find("tau") != std::string::npos ? "collisions per particle"
+                             : name == "transverse_growth"           ? "1/(collisions per particle)"
+                                                                     : "1";
     per_run.add_column(name, unit);
   }
   std::size_t failures = 0;
   for (const OnsetRun& r : runs) {
     if (!r.error.empty()) ++failures;
     const auto opt = [](const std::optional<double>& v) { return v ? *v : nan; };
-    per_run.add_row({static_cast<double>(r.particles), static_cast<double>(r.seed), r.box_length, r.tau_reached,
-                     r.collapsed ? 1.0 : 0.0, r.error.empty() ? 0.0 : 1.0, r.error.empty() ? r.slope_fit : nan,
-                     r.onset ? 1.0 : 0.0, r.onset ? r.onset->tau : nan, r.onset ? r.onset->tau_lower : nan,
-                     r.onset ? r.onset->tau_upper : nan, r.onset ? opt(r.onset->break_tau) : nan,
-                     r.error.empty() ? r.max_deviation : nan, r.vortex_tau ? 1.0 : 0.0, opt(r.vortex_tau),
-                     r.error.empty() ? r.max_transverse_energy : nan, opt(r.transverse_growth), r.cluster_tau ? 1.0 : 0.0,
-                     opt(r.cluster_tau), r.max_largest_cluster_fraction, r.max_structure_factor,
-                     r.max_flow_energy_fraction, r.wall_seconds});
+    per_run.add_row({static_cast<double>(r.particles),
+                     static_cast<double>(r.seed),
+                     r.box_length,
+                     r.tau_reached,
+                     r.collapsed ? 1.0 : 0.0,
+                     r.error.empty() ? 0.0 : 1.0,
+                     r.error.empty() ? r.slope_fit : nan,
+                     r.onset ? 1.0 : 0.0,
+                     r.onset ? r.onset->tau : nan,
+                     r.onset ? r.onset->tau_lower : nan,
+                     r.onset ? r.onset->tau_upper : nan,
+                     r.onset ? opt(r.onset->break_tau) : nan,
+                     r.error.empty() ? r.max_deviation : nan,
+                     r.vortex_tau ? 1.0 : 0.0,
+                     opt(r.vortex_tau),
+                     r.error.empty() ? r.max_transverse_energy : nan,
+                     opt(r.transverse_growth),
+                     r.cluster_tau ? 1.0 : 0.0,
+                     opt(r.cluster_tau),
+                     r.max_largest_cluster_fraction,
+                     r.max_structure_factor,
+                     r.max_flow_energy_fraction,
+                     r.wall_seconds});
   }
 
   Table per_size("onset");
@@ -293,12 +340,32 @@ int command_onset(const std::vector<std::string>& args) {
     const double ratio_vortex = critical ? length / critical->vortex : nan;
     const double ratio_cluster = critical && critical->cluster ? length / *critical->cluster : nan;
     const double growth_theory =
-        critical ? 2.0 * analysis::transverse_growth_rate_per_collision(o.packing_fraction, o.restitution, length) : nan;
-    per_size.add_row({static_cast<double>(n), length, ratio_vortex, ratio_cluster, static_cast<double>(seeds),
-                      static_cast<double>(onset_tau.size()), so.mean, so.spread, so.min, so.max, stats(break_tau).mean,
-                      stats(slope).mean, stats(max_dev).mean, static_cast<double>(vortex_tau.size()), sv.mean,
-                      seeds ? max_energy : nan, stats(max_e).mean, sg.mean, growth_theory,
-                      static_cast<double>(cluster_tau.size()), sc.mean, max_largest, max_sk, max_flow,
+        critical ? 2.0 * analysis::transverse_growth_rate_per_collision(o.packing_fraction, o.restitution, length)
+                 : nan;
+    per_size.add_row({static_cast<double>(n),
+                      length,
+                      ratio_vortex,
+                      ratio_cluster,
+                      static_cast<double>(seeds),
+                      static_cast<double>(onset_tau.size()),
+                      so.mean,
+                      so.spread,
+                      so.min,
+                      so.max,
+                      stats(break_tau).mean,
+                      stats(slope).mean,
+                      stats(max_dev).mean,
+                      static_cast<double>(vortex_tau.size()),
+                      sv.mean,
+                      seeds ? max_energy : nan,
+                      stats(max_e).mean,
+                      sg.mean,
+                      growth_theory,
+                      static_cast<double>(cluster_tau.size()),
+                      sc.mean,
+                      max_largest,
+                      max_sk,
+                      max_flow,
                       seeds ? (homogeneous ? 1.0 : 0.0) : nan});
     rows.push_back({n, length, seeds, onset_tau.size(), vortex_tau.size(), cluster_tau.size(), so, sv, sc, sg,
                     max_energy, homogeneous});
@@ -335,28 +402,32 @@ int command_onset(const std::vector<std::string>& args) {
   s.add("largest_homogeneous_box_length", last_homogeneous ? rows[*last_homogeneous].length : nan, "sigma", "");
   s.add("smallest_inhomogeneous_particles",
         first_inhomogeneous ? static_cast<double>(rows[*first_inhomogeneous].n) : nan, "1", "");
-  s.add("smallest_inhomogeneous_box_length", first_inhomogeneous ? rows[*first_inhomogeneous].length : nan, "sigma", "");
+  s.add("smallest_inhomogeneous_box_length", first_inhomogeneous ? rows[*first_inhomogeneous].length : nan, "sigma",
+        "");
   s.add("failed_runs", static_cast<double>(failures), "1", "");
 
-  std::printf("onset diagnostic: D = %d, phi = %g, e = %g, %d seeds, %g collisions per particle, Haff fit on tau in "
-              "[%g, %g]\n",
-              o.dimension, o.packing_fraction, o.restitution, o.seeds, o.collisions_per_particle, o.haff.fit_min,
-              o.haff.fit_max);
+  std::printf(
+      "onset diagnostic: D = %d, phi = %g, e = %g, %d seeds, %g collisions per particle, Haff fit on tau in "
+      "[%g, %g]\n",
+      o.dimension, o.packing_fraction, o.restitution, o.seeds, o.collisions_per_particle, o.haff.fit_min,
+      o.haff.fit_max);
   std::printf("%7s %7s %7s | %-22s | %-18s %9s %-16s | %-8s | %s\n", "N", "L/σ", "L/Lc⊥", "Haff onset: seeds, τ",
               "vortex: seeds, τ", "max E⊥", "growth meas/th", "clusters", "homogeneous");
   for (const SizeRow& r : rows) {
     char onset[64], vortex[64], growth[64], clusters[32];
     std::snprintf(onset, sizeof onset, "%zu/%zu %s", r.onsets, r.seeds, pm(r.onset).c_str());
     std::snprintf(vortex, sizeof vortex, "%zu/%zu %s", r.vortices, r.seeds, pm(r.vortex).c_str());
-    const double th = critical ? 2.0 * analysis::transverse_growth_rate_per_collision(o.packing_fraction, o.restitution,
-                                                                                       r.length)
-                               : nan;
+    const double th =
+        critical ? 2.0 * analysis::transverse_growth_rate_per_collision(o.packing_fraction, o.restitution, r.length)
+                 : nan;
     std::snprintf(growth, sizeof growth, "%s/%s", format_value(r.growth.mean, 2).c_str(), format_value(th, 2).c_str());
     std::snprintf(clusters, sizeof clusters, "%zu/%zu", r.clusters, r.seeds);
     std::printf("%7lld %7.2f %7s | %-22s | %-18s %9s %-16s | %-8s | %s\n", static_cast<long long>(r.n), r.length,
                 critical ? format_value(r.length / critical->vortex, 3).c_str() : "-", onset, vortex,
                 format_value(r.max_e, 3).c_str(), growth, clusters,
-                r.seeds == 0 ? "failed" : r.homogeneous ? "yes" : "no");
+                r.seeds == 0    ? "failed"
+                : r.homogeneous ? "yes"
+                                : "no");
   }
   if (critical) {
     std::printf("kinetic theory (GD99 + CS): L_c,vortex = %.3g σ (N_c = %.0f)", critical->vortex,
@@ -374,8 +445,8 @@ int command_onset(const std::vector<std::string>& args) {
   else
     std::printf("largest homogeneous size: none of the sizes stayed homogeneous");
   if (first_inhomogeneous)
-    std::printf("; smallest inhomogeneous: N = %lld (L = %.3g σ)\n", static_cast<long long>(rows[*first_inhomogeneous].n),
-                rows[*first_inhomogeneous].length);
+    std::printf("; smallest inhomogeneous: N = %lld (L = %.3g σ)\n",
+                static_cast<long long>(rows[*first_inhomogeneous].n), rows[*first_inhomogeneous].length);
   else
     std::printf("; every size stayed homogeneous\n");
   try {
@@ -383,7 +454,8 @@ int command_onset(const std::vector<std::string>& args) {
     const std::string b = write_csv(per_run, o.output_directory);
     const std::string c = write_summary_csv(s, o.output_directory, "onset_summary");
     const std::string h5 = o.output_directory + "/results.h5";
-    write_results_hdf5(h5, "onset", {&per_size, &per_run}, s, {{"analysis", "onset"}, {"grainflow_version", GRAINFLOW_VERSION}});
+    write_results_hdf5(h5, "onset", {&per_size, &per_run}, s,
+                       {{"analysis", "onset"}, {"grainflow_version", GRAINFLOW_VERSION}});
     std::printf("\nwrote: %s %s %s %s (group /results/onset)\n", a.c_str(), b.c_str(), c.c_str(), h5.c_str());
   } catch (const OutputError& e) {
     report_error(e.what());

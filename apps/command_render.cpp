@@ -1,13 +1,16 @@
 // grainflow render RUN.h5 [--frame K | --all] [--color-by ...] [--size WxH] [--gl ...] [--camera ...] -o OUT
-#include <boost/program_options.hpp>
 #include <unistd.h>
 
+#include <algorithm>
+#include <boost/program_options.hpp>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
 #include <optional>
 #include <sstream>
 
+#include "apps/analyze_input.h"
 #include "apps/analyze_output.h"
 #include "apps/commands.h"
 #include "apps/render_scalars.h"
@@ -26,7 +29,8 @@ namespace fs = std::filesystem;
 namespace grainflow::cli {
 namespace {
 
-const char* const render_help = R"(Renders particle snapshots of a run file off-screen (no display needed): 3D spheres as
+const char* const render_help =
+    R"(Renders particle snapshots of a run file off-screen (no display needed): 3D spheres as
 impostors with the box outline, 2D disks seen from above, coloured by
   density  solid fraction of the particle's cell in the coarse-grained density field (--cell-side)
   cluster  cluster id from the density field (grey: in no cluster; as `grainflow analyze clusters`)
@@ -86,13 +90,15 @@ int command_render(const std::vector<std::string>& args) {
   bool all = false, vtk = false, no_png = false;
   analysis::DensityFieldOptions field;
   po::options_description opts("grainflow render RUN.h5 [--frame K | --all] [options] -o OUT\n\noptions");
-  opts.add_options()("help,h", "show this help")(
-      "output,o", po::value<std::string>(&output), "PNG path (one frame) or directory (--all); required")(
+  opts.add_options()("help,h", "show this help")("output,o", po::value<std::string>(&output),
+                                                 "PNG path (one frame) or directory (--all); required")(
       "frame", po::value<std::size_t>(&frame_index), "frame K to render, 0-based (default: the last frame)")(
       "all", po::bool_switch(&all), "render every frame into the directory OUT")(
       "color-by", po::value<std::string>(&color_text)->default_value(color_text), "density | cluster | speed | energy")(
       "size", po::value<std::string>(&size_text)->default_value(size_text), "image size WIDTHxHEIGHT in pixels")(
-      "dpi", po::value<int>(&dpi)->default_value(dpi), "font scaling of title and colour bar")(
+      "dpi", po::value<int>(&dpi),
+      "font scaling of title and colour bar (default: 144 at 1600x1200, "
+      "scaled with the square root of the image size so the labels fit)")(
       "gl", po::value<std::string>(&gl_text)->default_value(gl_text),
       "off-screen OpenGL: osmesa (Mesa software) or egl (EGL surfaceless)")(
       "camera", po::value<std::string>(&camera_text)->default_value(camera_text),
@@ -123,6 +129,10 @@ int command_render(const std::vector<std::string>& args) {
     size = parse_size(size_text);
     if (!range_text.empty()) range = parse_range(range_text);
     if (!(field.cell_side > 0.0)) throw std::invalid_argument("--cell-side must be > 0");
+    if (!vm.count("dpi")) {
+      const double scale = std::min(size.width / 1600.0, size.height / 1200.0);
+      dpi = std::clamp(static_cast<int>(std::lround(144.0 * std::sqrt(scale))), 48, 288);
+    }
     if (dpi < 36 || dpi > 1200) throw std::invalid_argument("--dpi must lie in 36 … 1200");
   } catch (const po::error& e) {
     report_error(std::string("render: ") + e.what() + " (see grainflow render --help)");
@@ -159,16 +169,16 @@ int command_render(const std::vector<std::string>& args) {
   render::CameraPreset camera = render::CameraPreset::iso;
   try {
     backend = render::parse_gl_backend(gl_text);
-    if (camera_text == "iso") camera = render::CameraPreset::iso;
-    else if (camera_text == "front") camera = render::CameraPreset::front;
-    else if (camera_text == "top") camera = render::CameraPreset::top;
-    else throw std::invalid_argument("--camera must be iso, front or top, got '" + camera_text + "'");
+    if (camera_text == "iso")
+      camera = render::CameraPreset::iso;
+    else if (camera_text == "front")
+      camera = render::CameraPreset::front;
+    else if (camera_text == "top")
+      camera = render::CameraPreset::top;
+    else
+      throw std::invalid_argument("--camera must be iso, front or top, got '" + camera_text + "'");
   } catch (const std::invalid_argument& e) {
     report_error(std::string("render: ") + e.what());
-    return exit_bad_input;
-  }
-  if (!fs::exists(run_path)) {
-    report_error("run file '" + run_path + "' does not exist");
     return exit_bad_input;
   }
 
@@ -176,7 +186,7 @@ int command_render(const std::vector<std::string>& args) {
   std::vector<std::string> png_paths, vtp_paths;
   std::string pvd_path;
   try {
-    const RunFileReader run(run_path);
+    const RunFileReader run = open_run_file(run_path);
     if (run.frame_count() == 0) run.frame(0);  // the reader's "holds no particle snapshots" error
     if (all) {
       for (std::size_t k = 0; k < run.frame_count(); ++k) frames.push_back(k);
@@ -222,8 +232,8 @@ int command_render(const std::vector<std::string>& args) {
       try {
         renderer.emplace(out);
       } catch (const std::exception& e) {
-        report_error(std::string("render: cannot make the off-screen OpenGL context (--gl ") + gl_text + "): " +
-                     e.what());
+        report_error(std::string("render: cannot make the off-screen OpenGL context (--gl ") + gl_text +
+                     "): " + e.what());
         return exit_failure;
       }
     }

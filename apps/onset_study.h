@@ -46,7 +46,7 @@ struct OnsetOptions {
   int jobs = 2;
   std::string output_directory;
   bool keep_runs = false;
-  HaffOptions haff;                 ///< fit window defaults to [10, 40]
+  HaffOptions haff;  ///< fit window defaults to [10, 40]
   FrameDiagnosticsOptions frames;
   double vortex_threshold = default_vortex_threshold;
 
@@ -60,17 +60,17 @@ struct OnsetOptions {
 struct OnsetRun {
   std::int64_t particles = 0;
   std::uint64_t seed = 0;
-  double box_length = 0.0;     ///< L/σ (cubic or square box)
+  double box_length = 0.0;  ///< L/σ (cubic or square box)
   std::string run_file;
-  std::string error;           ///< non-empty if the run or its analysis failed
-  bool collapsed = false;      ///< stopped by the inelastic-collapse guard
+  std::string error;       ///< non-empty if the run or its analysis failed
+  bool collapsed = false;  ///< stopped by the inelastic-collapse guard
   double tau_reached = 0.0;
   double wall_seconds = 0.0;
   double slope_fit = 0.0;
   std::optional<analysis::HaffOnset> onset;
-  double max_deviation = 0.0;        ///< max of ln T − fit after the window
+  double max_deviation = 0.0;  ///< max of ln T − fit after the window
   double max_transverse_energy = 0.0;
-  std::optional<double> vortex_tau;  ///< first τ of two successive frames above the vortex threshold
+  std::optional<double> vortex_tau;         ///< first τ of two successive frames above the vortex threshold
   std::optional<double> transverse_growth;  ///< fitted d ln(relative energy)/dτ
   std::optional<double> cluster_tau;        ///< first frame with a cluster
   double max_largest_cluster_fraction = 0.0;

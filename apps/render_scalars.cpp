@@ -39,20 +39,28 @@ ParticleScalars particle_scalars(const Frame& frame, const analysis::DensityFiel
 
 const std::vector<double>& scalars_for(const ParticleScalars& s, ColorBy by) {
   switch (by) {
-    case ColorBy::density: return s.solid_fraction;
-    case ColorBy::cluster: return s.cluster;
-    case ColorBy::speed: return s.speed;
-    case ColorBy::energy: return s.energy;
+    case ColorBy::density:
+      return s.solid_fraction;
+    case ColorBy::cluster:
+      return s.cluster;
+    case ColorBy::speed:
+      return s.speed;
+    case ColorBy::energy:
+      return s.energy;
   }
   return s.solid_fraction;
 }
 
 std::string scalar_title(ColorBy by) {
   switch (by) {
-    case ColorBy::density: return "local φ";
-    case ColorBy::cluster: return "cluster id";
-    case ColorBy::speed: return "speed |c|";
-    case ColorBy::energy: return "energy ½mc²";
+    case ColorBy::density:
+      return "local φ";
+    case ColorBy::cluster:
+      return "cluster id";
+    case ColorBy::speed:
+      return "speed |c|";
+    case ColorBy::energy:
+      return "energy ½mc²";
   }
   return "";
 }

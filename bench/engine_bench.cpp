@@ -42,6 +42,8 @@ constexpr int D = 3;
 
 enum class Kind { elastic, hcs, shear };
 
+bool sort_spatially = true;  ///< --unsorted: keep the preparation's labels
+
 struct System {
   const char* name;
   Kind kind;
@@ -58,14 +60,14 @@ struct System {
 // Run lengths: long enough that building the Simulation is < 10% of the timed loop and the whole
 // benchmark stays under ~10 minutes.
 const System systems[] = {
-    {"elastic N=1e3 phi=0.3", Kind::elastic, 1000, 0.3, 1.0, 4e6, 4e5, ">= 1.2 M", "0.68 M", "0.13 M"},
-    {"elastic N=1e4 phi=0.3", Kind::elastic, 10000, 0.3, 1.0, 4e6, 4e5, ">= 1.2 M", "0.61 M", "0.13 M"},
-    {"elastic N=1e5 phi=0.3", Kind::elastic, 100000, 0.3, 1.0, 4e6, 6e5, ">= 0.8 M", "0.28 M", "0.080 M"},
-    {"elastic N=1e6 phi=0.3", Kind::elastic, 1000000, 0.3, 1.0, 8e6, 0, ">= 0.6 M", "0.17 M", "0.047 M"},
-    {"elastic N=1e5 phi=0.5", Kind::elastic, 100000, 0.5, 1.0, 4e6, 6e5, "-", "-", "-"},
-    {"HCS e=0.85 N=1e3", Kind::hcs, 1000, 0.3, 0.85, 4e6, 4e5, "within 20% of elastic", "(none)", "0.11 M"},
-    {"shear e=0.85 N=1e3", Kind::shear, 1000, 0.3, 0.85, 4e6, 4e5, "within 20% of elastic", "(none)", "0.058 M"},
-    {"shear e=0.85 N=1e4", Kind::shear, 10000, 0.3, 0.85, 4e6, 4e5, "within 20% of elastic", "(none)", "0.064 M"},
+    {"elastic N=1e3 phi=0.3", Kind::elastic, 1000, 0.3, 1.0, 3e6, 4e5, ">= 1.2 M", "0.68 M", "0.13 M"},
+    {"elastic N=1e4 phi=0.3", Kind::elastic, 10000, 0.3, 1.0, 3e6, 4e5, ">= 1.2 M", "0.61 M", "0.13 M"},
+    {"elastic N=1e5 phi=0.3", Kind::elastic, 100000, 0.3, 1.0, 3e6, 6e5, ">= 0.8 M", "0.28 M", "0.080 M"},
+    {"elastic N=1e6 phi=0.3", Kind::elastic, 1000000, 0.3, 1.0, 5e6, 0, ">= 0.6 M", "0.17 M", "0.047 M"},
+    {"elastic N=1e5 phi=0.5", Kind::elastic, 100000, 0.5, 1.0, 3e6, 6e5, "-", "-", "-"},
+    {"HCS e=0.85 N=1e3", Kind::hcs, 1000, 0.3, 0.85, 3e6, 4e5, "within 20% of elastic", "(none)", "0.11 M"},
+    {"shear e=0.85 N=1e3", Kind::shear, 1000, 0.3, 0.85, 3e6, 4e5, "within 20% of elastic", "(none)", "0.058 M"},
+    {"shear e=0.85 N=1e4", Kind::shear, 10000, 0.3, 0.85, 3e6, 4e5, "within 20% of elastic", "(none)", "0.064 M"},
 };
 
 /// What a child reports back through its pipe.
@@ -167,6 +169,8 @@ Measurement measure(const System& s, double collisions, const std::function<void
     return m;
   }
   const Vec<D> box = box_for(s);
+  // The prepared labels are random; relabel along a space-filling curve as a run would at t = 0.
+  if (sort_spatially) p.permute(spatial_order<D>(p.position, box, 1.0));
   const auto target = static_cast<std::uint64_t>(collisions);
   SimulationSettings<D> settings;
   settings.rule.restitution = s.restitution;
@@ -306,6 +310,7 @@ void usage() {
       "  (default) full benchmark, ~10 min: every system of issue 3, median of R = 3 runs\n"
       "  --quick       shorter runs, N = 1e6 skipped (~30 s)\n"
       "  --only S      only the systems whose name contains S\n"
+      "  --unsorted    keep the prepared labels (default: relabel along a Morton curve first)\n"
       "  --concurrent K  K independent simulations at once (one per core) against one alone:\n"
       "                whole-machine throughput and its ratio to one run\n"
       "  Prepared states are cached in $GRAINFLOW_BENCH_CACHE (default /tmp/grainflow_bench_cache).");
@@ -322,6 +327,7 @@ int main(int argc, char** argv) {
     if (arg == "--quick") quick = true;
     else if (arg == "--repeats" && a + 1 < argc) repeats = std::max(1, std::atoi(argv[++a]));
     else if (arg == "--only" && a + 1 < argc) only = argv[++a];
+    else if (arg == "--unsorted") sort_spatially = false;
     else if (arg == "--concurrent" && a + 1 < argc) concurrent = std::max(2, std::atoi(argv[++a]));
     else {
       usage();
@@ -336,6 +342,7 @@ int main(int argc, char** argv) {
               shell("git -C " GRAINFLOW_SOURCE_DIR " status --porcelain --untracked-files=no 2>/dev/null").empty()
                   ? ""
                   : " (with uncommitted changes)");
+  std::printf("- labels: %s\n", sort_spatially ? "Morton-sorted at t = 0 (spatial_order)" : "as prepared (random)");
   std::printf("- load average before the run: %s\n\n", shell("cut -d' ' -f1-3 /proc/loadavg").c_str());
   std::fflush(stdout);
 

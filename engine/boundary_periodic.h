@@ -2,6 +2,8 @@
 // Fully periodic box (homogeneous cooling). Every boundary answers the same questions of the event
 // loop: pair separation (minimum image), neighbour cells, what happens when a particle crosses a
 // cell face, walls, prediction horizon and streaming velocity. Nobody asks a boundary what it is.
+#include <array>
+#include <cstdint>
 #include <stdexcept>
 #include <string>
 
@@ -46,8 +48,15 @@ class PeriodicBoundary {
 
   template <class F>
   void for_each_neighbour_cell(const CellGrid<D>& grid, const Coords& c, double /*t*/, F&& visit) const {
-    Coords n{};
-    for_each_offset<0>(grid, c, n, visit);
+    // Each axis contributes wrapped coordinate × stride to the linear index (CellGrid::linear),
+    // computed once per axis rather than once per cell: this walk runs for every prediction.
+    std::array<std::array<std::int32_t, 3>, D> part{};
+    std::int32_t stride = 1;
+    for (int k = 0; k < D; ++k) {
+      for (int d = -1; d <= 1; ++d) part[k][d + 1] = wrap_cell(c[k] + d, grid.count(k)) * stride;
+      stride *= grid.count(k);
+    }
+    for_each_offset_sum<0>(part, 0, visit);
   }
 
   /// After a particle has entered cell c through a face along `axis` in `direction`: visits the
@@ -86,15 +95,14 @@ class PeriodicBoundary {
   Vec<D> streaming_velocity(const Vec<D>& /*x*/) const { return Vec<D>::Zero(); }
 
  private:
+  /// Visits the 3^D sums of one entry per axis, axis 0 outermost (the order of the old coordinate walk).
   template <int K, class F>
-  void for_each_offset(const CellGrid<D>& grid, const Coords& c, Coords& n, F& visit) const {
+  static void for_each_offset_sum(const std::array<std::array<std::int32_t, 3>, D>& part, std::int32_t base,
+                                  F& visit) {
     if constexpr (K == D) {
-      visit(grid.linear(n));
+      visit(base);
     } else {
-      for (int d = -1; d <= 1; ++d) {
-        n[K] = wrap_cell(c[K] + d, grid.count(K));
-        for_each_offset<K + 1>(grid, c, n, visit);
-      }
+      for (int d = 0; d < 3; ++d) for_each_offset_sum<K + 1>(part, base + part[K][d], visit);
     }
   }
 

@@ -1,11 +1,13 @@
 #pragma once
 // Regular cell grid with intrusive doubly linked cell lists. Cell sides are ≥ σ so that any two
 // particles that can touch before either leaves its cell sit in neighbouring cells.
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdint>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "engine/vector_math.h"
@@ -88,5 +90,31 @@ class CellGrid {
   std::size_t total_ = 0;
   std::vector<std::int32_t> head_, next_, prev_;
 };
+
+/// Labels for a fresh configuration in which neighbours in space are neighbours in memory: the
+/// particles sorted by the Morton (Z-order) index of their cell, ties kept in label order. A
+/// prediction reads every particle of 3^D cells; with random labels each read misses the cache
+/// once N·(bytes per particle) exceeds it (N ≳ 10^4). Use it only where labels carry no meaning
+/// yet (a prepared initial state, before any observer or output has seen them): it relabels.
+template <int D>
+std::vector<std::uint32_t> spatial_order(const std::vector<Vec<D>>& positions, const Vec<D>& box, double min_side) {
+  const CellGrid<D> grid(box, min_side, 0);
+  auto spread = [](std::uint64_t x) {  // bit b of x goes to bit D·b
+    std::uint64_t out = 0;
+    for (int b = 0; b < 64 / D; ++b) out |= ((x >> b) & 1u) << (D * b);
+    return out;
+  };
+  std::vector<std::pair<std::uint64_t, std::uint32_t>> keyed(positions.size());
+  for (std::size_t i = 0; i < positions.size(); ++i) {
+    const auto c = grid.coords_of(positions[i]);
+    std::uint64_t key = 0;
+    for (int k = 0; k < D; ++k) key |= spread(static_cast<std::uint64_t>(c[k])) << k;
+    keyed[i] = {key, static_cast<std::uint32_t>(i)};
+  }
+  std::sort(keyed.begin(), keyed.end());
+  std::vector<std::uint32_t> order(positions.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = keyed[i].second;
+  return order;
+}
 
 }  // namespace grainflow

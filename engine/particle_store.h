@@ -19,6 +19,20 @@ struct ParticleStore {
 
   std::size_t size() const { return position.size(); }
 
+  /// Relabels the particles: new particle k is old particle order[k] (order is a permutation).
+  void permute(const std::vector<std::uint32_t>& order) {
+    auto apply = [&](auto& field) {
+      auto old = field;
+      for (std::size_t k = 0; k < order.size(); ++k) field[k] = old[order[k]];
+    };
+    apply(position);
+    apply(velocity);
+    apply(local_time);
+    apply(counter);
+    apply(last_collision);
+    apply(cell);
+  }
+
   void resize(std::size_t n) {
     position.assign(n, Vec<D>::Zero());
     velocity.assign(n, Vec<D>::Zero());

@@ -8,7 +8,6 @@
 // This is correct because every particle whose trajectory changes re-predicts against all of its
 // neighbours, so for every pair that will collide at least one of the two holds an event no later
 // than that collision.
-#include <array>
 #include <cmath>
 #include <cstdio>
 #include <cstdint>
@@ -232,9 +231,7 @@ class Simulation {
   void predict(Slot i) {
     const Coords c = grid_.coords(p_.cell[i]);
     Candidate best;
-    Scanner scan{*this, i, best};
-    boundary_.for_each_neighbour_cell(grid_, c, now_, scan);
-    scan.flush();
+    boundary_.for_each_neighbour_cell(grid_, c, now_, [&](std::int32_t cell) { scan_cell(i, cell, best); });
     keep_candidate(i, best);
     schedule(i, c);
   }
@@ -251,12 +248,11 @@ class Simulation {
       predict(i);  // the candidate's partner has changed course: nothing from the last scan holds
       return;
     }
-    Scanner scan{*this, i, best};
-    if (!boundary_.for_each_entered_cell(grid_, c, axis, direction, now_, scan)) {
+    if (!boundary_.for_each_entered_cell(grid_, c, axis, direction, now_,
+                                         [&](std::int32_t cell) { scan_cell(i, cell, best); })) {
       predict(i);
       return;
     }
-    scan.flush();
     if (best.partner != partner_[i] || best.time != collision_time_[i]) keep_candidate(i, best);
     schedule(i, c);
   }
@@ -266,69 +262,40 @@ class Simulation {
     Slot partner = 0;
   };
 
-  /// Gathers the particles of neighbour cells, then tests them against i in batches. Walking the
-  /// cell lists and testing pairs in separate loops keeps the pair test free of the list walk's
-  /// unpredictable exits; the test itself has no data-dependent branch (each of its branches would
-  /// be taken about half the time, and mispredictions dominated the profile).
-  struct Scanner {
-    Scanner(const Simulation& s, Slot particle, Candidate& b) : sim(s), i(particle), best(b) {}
-    const Simulation& sim;
-    Slot i;
-    Candidate& best;
-    std::uint32_t count = 0;
-    std::array<Slot, 64> batch;
-
-    void operator()(std::int32_t cell) {
-      for (std::int32_t j = sim.grid_.first(cell); j != CellGrid<D>::none; j = sim.grid_.next(j)) {
-        batch[count++] = static_cast<Slot>(j);
-        if (count == batch.size()) flush();
-      }
-    }
-    void flush() {
-      sim.test_pairs(i, batch.data(), count, best);
-      count = 0;
-    }
-  };
-
-  /// Earliest contact of i with each of the n particles js[...] (i itself may be among them), as
-  /// pair_contact_delay computes it, kept in best when earlier.
-  void test_pairs(Slot i, const Slot* js, std::uint32_t n, Candidate& best) const {
-    const Vec<D> xi = p_.position[i];
-    const Vec<D> vi = p_.velocity[i];
+  /// Tests i against every particle of `cell`. Pairs that cannot beat the best so far are rejected
+  /// before the square root: s = c/(−b + √(b² − v²c)) ≥ c/(−2b) since √(b² − v²c) ≤ −b.
+  /// (Measured with callgrind: a branch-free variant that evaluates every pair executes 20% more
+  /// instructions and runs no faster; the loop is instruction-bound, not misprediction-bound.)
+  /// Inlined into the cell walk: 27 calls per prediction cost 15% of the instructions otherwise.
+  [[gnu::always_inline]] void scan_cell(Slot i, std::int32_t cell, Candidate& best) const {
+    const Vec<D>& xi = p_.position[i];
+    const Vec<D>& vi = p_.velocity[i];
     const double sigma = contact_distance();
     const double growth = settings_.diameter_growth_rate;
     Vec<D> xj, vj, r, v;
-    if (growth != 0.0) {  // preparation only: the plain form
-      for (std::uint32_t k = 0; k < n; ++k) {
-        const Slot j = js[k];
-        if (j == i) continue;
-        extrapolate(j, xj, vj);
-        boundary_.pair(xi, vi, xj, vj, now_, r, v);
-        const double s = growing_contact_delay<D>(r, v, sigma, growth);
-        if (now_ + s < best.time) best = {now_ + s, j};
-      }
-      return;
-    }
-    const double sigma2 = sigma * sigma;
-    double best_time = best.time;
-    Slot best_partner = best.partner;
-    for (std::uint32_t k = 0; k < n; ++k) {
-      const Slot j = js[k];
-      extrapolate(j, xj, vj);
+    for (std::int32_t j = grid_.first(cell); j != CellGrid<D>::none; j = grid_.next(j)) {
+      if (static_cast<Slot>(j) == i) continue;
+      extrapolate(static_cast<Slot>(j), xj, vj);
       boundary_.pair(xi, vi, xj, vj, now_, r, v);
-      const double b = r.dot(v);
-      const double c = r.squaredNorm() - sigma2;
-      const double disc = b * b - v.squaredNorm() * c;
-      // the three outcomes of pair_contact_delay, selected without branches
-      const double root = std::sqrt(disc > 0.0 ? disc : 0.0);
-      const double s = c <= 0.0 ? 0.0 : c / (-b + root);
-      const bool hits = b < 0.0 && (c <= 0.0 || disc > 0.0) && j != i;
-      const double t = hits ? now_ + s : never;
-      const bool earlier = t < best_time;
-      best_time = earlier ? t : best_time;
-      best_partner = earlier ? j : best_partner;
+      double s;
+      if (growth == 0.0) {
+        const double b = r.dot(v);
+        if (b >= 0.0) continue;
+        const double gap = r.squaredNorm() - sigma * sigma;
+        if (gap <= 0.0) {
+          s = 0.0;  // touching (or overlapped by round-off) and approaching: now
+        } else {
+          // 1e-9: a margin far above round-off, so that the filter never rejects a winner
+          if (gap > -2.0 * b * (best.time - now_) * (1.0 + 1e-9)) continue;
+          const double disc = b * b - v.squaredNorm() * gap;
+          if (disc <= 0.0) continue;
+          s = gap / (-b + std::sqrt(disc));  // pair_contact_delay, term by term
+        }
+      } else {
+        s = growing_contact_delay<D>(r, v, sigma, growth);
+      }
+      if (now_ + s < best.time) best = {now_ + s, static_cast<Slot>(j)};
     }
-    best = {best_time, best_partner};
   }
 
   void keep_candidate(Slot i, const Candidate& best) {

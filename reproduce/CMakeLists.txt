@@ -1,3 +1,12 @@
+# Reading run files into the analysis layer's types (no rendering): used by the figure recipes,
+# `grainflow analyze` and the physics tests.
+add_library(grainflow_run_data STATIC run_data.cpp)
+target_link_libraries(grainflow_run_data PUBLIC grainflow_engine grainflow_analysis)
+
+if(NOT TARGET grainflow_render)
+  return()
+endif()
+
 # Figure reproduction: one recipe per figure of the seed paper, a plan executor with a run cache,
 # and the figure outputs (PNG, SVG, PDF, CSV, provenance).
 add_library(grainflow_reproduce STATIC
@@ -12,9 +21,8 @@ add_library(grainflow_reproduce STATIC
   figure_output.cpp
   plan_executor.cpp
   recipes_common.cpp
-  run_data.cpp
   snapshot_helpers.cpp
 )
-target_link_libraries(grainflow_reproduce PUBLIC grainflow_engine grainflow_analysis grainflow_render)
+target_link_libraries(grainflow_reproduce PUBLIC grainflow_run_data grainflow_render)
 find_package(Threads REQUIRED)
 target_link_libraries(grainflow_reproduce PUBLIC Threads::Threads)

@@ -90,3 +90,22 @@ TEST_CASE("profile input checks", "[profiles]") {
   CHECK_THROWS_WITH(central_gradient(Profile{{0.0, 1.0}, {1.0, 2.0}, {0.0, -1.0}}),
                     Catch::Contains("standard_error"));
 }
+
+TEST_CASE("windowed gradient is exact for quadratics and quieter than central differences", "[unit][profiles]") {
+  using namespace grainflow::analysis;
+  Profile p;
+  for (int k = 0; k < 20; ++k) {
+    const double x = 0.5 * k;
+    p.position.push_back(x);
+    p.value.push_back(1.0 + 2.0 * x - 0.3 * x * x);
+    p.standard_error.push_back(0.1);
+  }
+  const Profile g = windowed_gradient(p, 2);
+  for (std::size_t k = 2; k + 2 < 20; ++k) CHECK(g.value[k] == Approx(2.0 - 0.6 * p.position[k]).epsilon(1e-12));
+  // ends: the window shifts inward, so the slope is that of the shifted window's centre
+  CHECK(g.value[0] == Approx(2.0 - 0.6 * p.position[2]).epsilon(1e-12));
+  // noise: √(3/(h(h+1)(2h+1)))σ/Δx = √(1/10)·0.1/0.5 for h = 2, against √2σ/(2Δx) for central differences
+  CHECK(g.standard_error[5] == Approx(std::sqrt(0.1) * 0.1 / 0.5).epsilon(1e-12));
+  CHECK(g.standard_error[5] < central_gradient(p).standard_error[5]);
+  CHECK_THROWS_AS(windowed_gradient(p, 0), std::invalid_argument);
+}

@@ -6,9 +6,12 @@ grainflow_add_tests(grainflow_cli_tests unit
   onset_cli_test.cpp
   bad_input_cli_test.cpp
 )
-target_link_libraries(grainflow_cli_tests PRIVATE grainflow_engine)
+target_link_libraries(grainflow_cli_tests PRIVATE grainflow_engine grainflow_analysis)
 target_compile_definitions(grainflow_cli_tests PRIVATE GRAINFLOW_BINARY="$<TARGET_FILE:grainflow>")
 add_dependencies(grainflow_cli_tests grainflow)
+if(TARGET grainflow_render)
+  target_compile_definitions(grainflow_cli_tests PRIVATE GRAINFLOW_CLI_HAS_RENDER=1)
+endif()
 
 if(TARGET grainflow_render)
   grainflow_add_tests(grainflow_cli_render_tests render render_cli_test.cpp)

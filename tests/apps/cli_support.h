@@ -5,6 +5,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -49,12 +50,12 @@ inline const std::filesystem::path& scratch() {
 }
 
 /// Runs `grainflow ARGS` (arguments are passed through the shell: keep them free of quotes).
-inline Result grainflow(const std::string& args) {
+inline Result run_cli(const std::string& args) {
   static int counter = 0;
   const auto out = scratch() / ("stdout_" + std::to_string(counter));
   const auto err = scratch() / ("stderr_" + std::to_string(counter++));
-  const std::string command = std::string("cd '") + scratch().string() + "' && env -u DISPLAY '" + GRAINFLOW_BINARY + "' " +
-                              args + " > '" + out.string() + "' 2> '" + err.string() + "'";
+  const std::string command = std::string("cd '") + scratch().string() + "' && env -u DISPLAY '" + GRAINFLOW_BINARY +
+                              "' " + args + " > '" + out.string() + "' 2> '" + err.string() + "'";
   const int status = std::system(command.c_str());
   Result r;
   r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
@@ -68,7 +69,7 @@ inline std::filesystem::path make_run(const std::string& name, const std::string
   static std::map<std::string, std::filesystem::path> made;
   const auto it = made.find(name);
   if (it != made.end()) return it->second;
-  const Result r = grainflow("run " + settings + " -q -o " + name);
+  const Result r = run_cli("run " + settings + " -q -o " + name);
   if (r.exit_code != 0) throw std::runtime_error("grainflow run " + settings + " failed: " + r.err);
   return made[name] = scratch() / name;
 }
@@ -143,6 +144,15 @@ inline double summary_value(const std::filesystem::path& path, const std::string
     }
   }
   throw std::runtime_error("no quantity " + quantity + " in " + path.string());
+}
+
+/// `commands` plus "render" when the binary was built with the renderer (its bad-input checks run
+/// before any GL context is made, but a build without VTK rejects every render call).
+inline std::vector<std::string> with_render(std::vector<std::string> commands) {
+#ifdef GRAINFLOW_CLI_HAS_RENDER
+  commands.push_back("render");
+#endif
+  return commands;
 }
 
 inline bool contains(const std::string& text, const std::string& fragment) {

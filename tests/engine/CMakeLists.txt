@@ -5,6 +5,8 @@ grainflow_add_tests(grainflow_engine_tests unit
   initial_state_test.cpp
   config_test.cpp
   run_file_test.cpp
+  neighbour_layer_test.cpp
+  thermal_wall_test.cpp
 )
 target_link_libraries(grainflow_engine_tests PRIVATE grainflow_engine grainflow_analysis)
 
@@ -14,5 +16,6 @@ grainflow_add_tests(grainflow_engine_physics_tests physics
   hcs_physics_test.cpp
   collapse_physics_test.cpp
   shear_physics_test.cpp
+  conduction_physics_test.cpp
 )
-target_link_libraries(grainflow_engine_physics_tests PRIVATE grainflow_engine grainflow_analysis)
+target_link_libraries(grainflow_engine_physics_tests PRIVATE grainflow_engine grainflow_analysis grainflow_run_data)

@@ -1,0 +1,123 @@
+// `grainflow render` end to end (label render: needs an off-screen GL context, no display): PNGs
+// that hold particles in the expected colours for 3D and 2D runs of every geometry, frame
+// sequences, both GL backends, and the VTK XML export.
+#include <algorithm>
+#include <catch2/catch.hpp>
+#include <cstdio>
+
+#include "render/colormap.h"
+#include "render/offscreen_window.h"
+#include "tests/apps/cli_support.h"
+
+using namespace grainflow::cli::test;
+namespace fs = std::filesystem;
+
+namespace {
+
+/// Pixels that are neither near-white background nor grey/black (text, box outline, unclustered
+/// grey): i.e. pixels painted with a colour-map colour.
+long coloured_pixels(const grainflow::render::RgbImage& image) {
+  long n = 0;
+  for (std::size_t i = 0; i + 2 < image.rgb.size(); i += 3) {
+    const int r = image.rgb[i], g = image.rgb[i + 1], b = image.rgb[i + 2];
+    const int spread = std::max({r, g, b}) - std::min({r, g, b});
+    if (spread > 40) ++n;
+  }
+  return n;
+}
+
+long non_white_pixels(const grainflow::render::RgbImage& image) {
+  long n = 0;
+  for (std::size_t i = 0; i + 2 < image.rgb.size(); i += 3)
+    if (image.rgb[i] < 245 || image.rgb[i + 1] < 245 || image.rgb[i + 2] < 245) ++n;
+  return n;
+}
+
+}  // namespace
+
+TEST_CASE("render writes a PNG with coloured particles for 3D and 2D runs", "[render][cli]") {
+  struct Case {
+    fs::path run;
+    std::string colour;
+  };
+  for (const Case& c : {Case{hcs_3d(), "density"}, Case{hcs_3d(), "speed"}, Case{hcs_2d(), "energy"},
+                        Case{shear_3d(), "speed"}, Case{conduction_3d(), "density"}}) {
+    INFO(c.run.filename() << " coloured by " << c.colour);
+    const std::string png = "render_" + c.run.stem().string() + "_" + c.colour + ".png";
+    const Result r =
+        run_cli("render " + c.run.filename().string() + " --color-by " + c.colour + " --size 400x300 -o " + png);
+    INFO(r.out << r.err);
+    REQUIRE(r.exit_code == 0);
+    const auto image = grainflow::render::read_png((scratch() / png).string());
+    CHECK(image.width == 400);
+    CHECK(image.height == 300);
+    // Not blank, and particles painted with the viridis map (not just text and outline).
+    const long total = static_cast<long>(image.width) * image.height;
+    CHECK(non_white_pixels(image) > total / 20);
+    CHECK(coloured_pixels(image) > total / 50);
+  }
+}
+
+TEST_CASE("render --color-by cluster paints homogeneous gas in the unclustered grey", "[render][cli]") {
+  const Result r = run_cli("render " + hcs_3d().filename().string() +
+                           " --frame 0 --color-by cluster --size 400x300 "
+                           "--camera top -o clusters.png");
+  INFO(r.out << r.err);
+  REQUIRE(r.exit_code == 0);
+  const auto image = grainflow::render::read_png((scratch() / "clusters.png").string());
+  // No clusters at τ = 0: the particles are grey (170, 170, 170), shaded by the sphere impostors.
+  long grey = 0;
+  for (std::size_t i = 0; i + 2 < image.rgb.size(); i += 3) {
+    const int r0 = image.rgb[i], g = image.rgb[i + 1], b = image.rgb[i + 2];
+    if (std::abs(r0 - g) < 8 && std::abs(g - b) < 8 && r0 > 60 && r0 < 235) ++grey;
+  }
+  CHECK(grey > static_cast<long>(image.width) * image.height / 20);
+  CHECK(coloured_pixels(image) < static_cast<long>(image.width) * image.height / 200);
+}
+
+TEST_CASE("render --all writes one PNG per frame, with either backend", "[render][cli]") {
+  for (const std::string backend : {"osmesa", "egl"}) {
+    INFO(backend);
+    const std::string dir = "frames_" + backend;
+    const Result r =
+        run_cli("render " + hcs_2d().filename().string() + " --all --size 320x240 --gl " + backend + " -o " + dir);
+    INFO(r.out << r.err);
+    REQUIRE(r.exit_code == 0);
+    for (int k = 0; k < 7; ++k) {
+      char name[32];
+      std::snprintf(name, sizeof name, "frame_%04d.png", k);
+      const fs::path png = scratch() / dir / name;
+      REQUIRE(fs::exists(png));
+      const auto image = grainflow::render::read_png(png.string());
+      CHECK(coloured_pixels(image) > 320 * 240 / 100);
+    }
+    CHECK_FALSE(fs::exists(scratch() / dir / "frame_0007.png"));
+  }
+}
+
+TEST_CASE("render --vtk writes .vtp files tied by a .pvd", "[render][cli]") {
+  const Result all = run_cli("render " + hcs_3d().filename().string() + " --all --vtk --no-png -o vtk_all");
+  INFO(all.out << all.err);
+  REQUIRE(all.exit_code == 0);
+  const std::string pvd = read_file(scratch() / "vtk_all" / "frames.pvd");
+  CHECK(contains(pvd, "Collection"));
+  for (int k = 0; k < 7; ++k) {
+    char name[32];
+    std::snprintf(name, sizeof name, "frame_%04d.vtp", k);
+    CHECK(contains(pvd, name));
+    const std::string vtp = read_file(scratch() / "vtk_all" / name);
+    CHECK(contains(vtp, "<VTKFile"));
+    for (const char* array : {"local_solid_fraction", "cluster_id", "speed", "kinetic_energy", "velocity"})
+      CHECK(contains(vtp, array));
+  }
+  CHECK_FALSE(fs::exists(scratch() / "vtk_all" / "frame_0000.png"));
+
+  const Result one = run_cli("render " + shear_3d().filename().string() +
+                             " --frame 1 --vtk --size 320x240 -o "
+                             "one/shear.png");
+  INFO(one.out << one.err);
+  REQUIRE(one.exit_code == 0);
+  CHECK(fs::exists(scratch() / "one" / "shear.png"));
+  CHECK(contains(read_file(scratch() / "one" / "shear.vtp"), "<VTKFile"));
+  CHECK(contains(read_file(scratch() / "one" / "shear.pvd"), "shear.vtp"));
+}

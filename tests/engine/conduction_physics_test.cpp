@@ -1,0 +1,81 @@
+// Validation case 5 of physics.md §5 and issue 5: bounded conduction between thermal walls.
+#include <catch2/catch.hpp>
+
+#include <filesystem>
+
+#include "analysis/conduction_profiles.h"
+#include "analysis/kinetic_theory.h"
+#include "engine/run_driver.h"
+#include "engine/run_file_reader.h"
+#include "reproduce/run_data.h"
+
+using namespace grainflow;
+namespace fs = std::filesystem;
+
+namespace {
+
+/// Runs the physics.md case-5 box (L_x = 2 L_y, T_c = 1) and analyses its strips.
+analysis::ConductionProfiles run_conduction(const std::string& name, std::vector<std::string> sets) {
+  std::vector<std::string> all = {"system.geometry=conduction", "conduction.aspect_ratio=2",
+                                  "conduction.cold_temperature=1", "output.sample_interval=10",
+                                  "conduction.strip_width=1", "system.seed=2"};
+  all.insert(all.end(), sets.begin(), sets.end());
+  RunOptions options;
+  options.output = (fs::temp_directory_path() / ("grainflow_" + name + ".h5")).string();
+  options.progress = false;
+  execute_run(parse_config_text("", all), options);
+  const auto profiles = analysis::analyse_conduction(reproduce::read_strips(RunFileReader(options.output)));
+  fs::remove(options.output);
+  return profiles;
+}
+
+}  // namespace
+
+// Exact balances (physics.md §5.3) by the method of planes: without a force P_xx is uniform (1%),
+// the wall fluxes equal the total dissipation (2%) and dq/dx = −Γ holds strip by strip (2%; the
+// per-strip statistical error is ≈ 0.5% rms after 2500 collisions per particle of averaging).
+// The temperature minimum lies inside the box, in the cold half, not at the wall.
+TEST_CASE("conduction: momentum and energy balances close and T has an interior minimum", "[physics][conduction]") {
+  const auto p = run_conduction("balance", {"system.particles=3056", "system.packing_fraction=0.1",
+                                            "system.restitution=0.9", "conduction.hot_temperature=4",
+                                            "run.collisions_per_particle=3000"});
+  INFO("P_xx nonuniformity " << p.pressure_nonuniformity << ", strip energy residual " << p.energy_balance_error
+                             << ", total " << p.total_energy_balance_error);
+  CHECK(p.pressure_nonuniformity < 0.01);
+  CHECK(p.total_energy_balance_error < 0.02);
+  CHECK(p.energy_balance_error < 0.02);
+  REQUIRE(p.temperature_minimum.has_value());
+  const double x_min = p.temperature_minimum->position;
+  CHECK(x_min > p.pressure_xx.position.front() + 2.0);
+  CHECK(x_min < 0.5 * p.pressure_xx.position.back());
+}
+
+// With a body force, dP_xx/dx = nF (1%).
+TEST_CASE("conduction with a body force: dP_xx/dx = n F", "[physics][conduction]") {
+  const auto p = run_conduction("force", {"system.particles=3056", "system.packing_fraction=0.1",
+                                          "system.restitution=0.9", "conduction.hot_temperature=4",
+                                          "conduction.external_force=-0.015", "run.collisions_per_particle=1500"});
+  INFO("momentum residual " << p.momentum_balance_error << ", nonuniformity " << p.pressure_nonuniformity);
+  CHECK(p.pressure_nonuniformity < 0.01);
+}
+
+// Elastic control (physics.md case 5): e = 1, T_h/T_c = 1.2, so q is constant and q = −κ∇T with
+// κ the elastic Enskog conductivity at the local φ and T, within 10% (Sonine error ≈ 2.5%, MD
+// against Enskog a few %, statistics). The fitted k is compared with κ averaged over the bulk.
+TEST_CASE("elastic conduction follows Fourier's law with the Enskog conductivity", "[physics][conduction]") {
+  const auto p = run_conduction("elastic", {"system.particles=3056", "system.packing_fraction=0.1",
+                                            "system.restitution=1", "conduction.hot_temperature=1.2",
+                                            "run.collisions_per_particle=3000"});
+  double kappa = 0.0;
+  int count = 0;
+  for (std::size_t k = 1; k + 1 < p.bulk.size(); ++k) {
+    if (!p.bulk[k]) continue;
+    kappa += p.conductivity_gd99[k];
+    ++count;
+  }
+  kappa /= count;
+  const double k_fit = p.flux_laws.fourier.conductivity;
+  INFO("k fitted " << k_fit << " ± " << p.flux_laws.fourier.conductivity_error << ", Enskog " << kappa);
+  CHECK(k_fit == Approx(kappa).epsilon(0.10));
+  CHECK(p.total_energy_balance_error < 0.02);
+}

@@ -1,0 +1,109 @@
+// The performance paths of the event loop against their definitions: after a cell crossing only
+// the newly entered layer of cells is scanned (every boundary must name exactly the cells that
+// became neighbours), and relabelling a state along a space-filling curve changes no collision.
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <set>
+#include <tuple>
+
+#include "engine/boundary_lees_edwards.h"
+#include "engine/boundary_periodic.h"
+#include "engine/boundary_thermal_walls.h"
+#include "engine/simulation.h"
+#include "tests/engine/system_fixture.h"
+
+using namespace grainflow;
+
+namespace {
+
+template <int D, class Boundary>
+std::set<std::int32_t> neighbours(const Boundary& b, const CellGrid<D>& grid, const typename CellGrid<D>::Coords& c) {
+  std::set<std::int32_t> out;
+  b.for_each_neighbour_cell(grid, c, 0.0, [&](std::int32_t cell) { out.insert(cell); });
+  return out;
+}
+
+/// For every cell and every face: entered ∪ old neighbourhood ⊇ new neighbourhood and entered ⊆ new.
+template <int D, class Boundary>
+void check_layers(const Boundary& b, const CellGrid<D>& grid, bool walls_along_x) {
+  using Coords = typename CellGrid<D>::Coords;
+  int partial = 0;
+  for (std::int32_t index = 0; index < static_cast<std::int32_t>(grid.size()); ++index) {
+    const Coords old_cell = grid.coords(index);
+    for (int axis = 0; axis < D; ++axis)
+      for (int direction : {-1, +1}) {
+        Coords c = old_cell;
+        c[axis] += direction;
+        if (walls_along_x && axis == 0 && (c[0] < 0 || c[0] >= grid.count(0))) continue;
+        c[axis] = wrap_cell(c[axis], grid.count(axis));
+        std::set<std::int32_t> entered;
+        if (!b.for_each_entered_cell(grid, c, axis, direction, 0.0,
+                                     [&](std::int32_t cell) { entered.insert(cell); }))
+          continue;  // the boundary asks for a full scan here
+        ++partial;
+        const auto before = neighbours<D>(b, grid, old_cell), after = neighbours<D>(b, grid, c);
+        for (std::int32_t cell : entered) CHECK(after.count(cell) == 1);
+        for (std::int32_t cell : after) CHECK((before.count(cell) == 1 || entered.count(cell) == 1));
+      }
+  }
+  CHECK(partial > 0);
+}
+
+template <int D>
+std::vector<std::tuple<std::uint32_t, std::uint32_t, double>> collisions_of(ParticleStore<D> p, const Vec<D>& box,
+                                                                            const std::vector<std::uint32_t>& label) {
+  struct Log : Observer<D> {
+    const std::vector<std::uint32_t>* label;
+    std::vector<std::tuple<std::uint32_t, std::uint32_t, double>> events;
+    bool wants_collisions() const override { return true; }
+    void on_collision(const CollisionRecord<D>& c) override {
+      const std::uint32_t a = (*label)[c.i], b = (*label)[c.j];
+      events.emplace_back(std::min(a, b), std::max(a, b), c.time);
+    }
+  } log;
+  log.label = &label;
+  SimulationSettings<D> settings;
+  settings.rule.restitution = 0.9;
+  Simulation<D, PeriodicBoundary<D>> sim(PeriodicBoundary<D>(box), std::move(p), settings);
+  sim.add_observer(log);
+  grainflow::testing::run_collisions(sim, 600);
+  return log.events;
+}
+
+}  // namespace
+
+TEST_CASE("after a cell crossing the entered layer completes the neighbourhood", "[unit][cells]") {
+  const CellGrid<3> g3(Vec<3>(7.0, 6.0, 5.0), 1.0, 0);
+  check_layers<3>(PeriodicBoundary<3>(Vec<3>(7.0, 6.0, 5.0)), g3, false);
+  check_layers<3>(ThermalWallBoundary<3>(Vec<3>(7.0, 6.0, 5.0), 1.0, 1.0, 2.0, 1.0, Rng(1)), g3, true);
+  LeesEdwardsBoundary<3> shear(Vec<3>(7.0, 6.0, 5.0), 0.5);
+  shear.attach_grid(g3);
+  check_layers<3>(shear, g3, false);
+  const CellGrid<2> g2(Vec<2>(6.0, 5.0), 1.0, 0);
+  check_layers<2>(PeriodicBoundary<2>(Vec<2>(6.0, 5.0)), g2, false);
+  check_layers<2>(ThermalWallBoundary<2>(Vec<2>(6.0, 5.0), 1.0, 1.0, 2.0, 1.0, Rng(1)), g2, true);
+}
+
+TEST_CASE("relabelling along a space-filling curve changes no collision", "[unit][cells]") {
+  const std::size_t n = 400;
+  const Vec<3> box = grainflow::testing::cubic_box<3>(n, 0.3);
+  const ParticleStore<3> p = grainflow::testing::prepared_periodic<3>(n, 0.3, 5);
+  const std::vector<std::uint32_t> order = spatial_order<3>(p.position, box, 1.0);
+  std::vector<std::uint32_t> sorted = order;
+  std::sort(sorted.begin(), sorted.end());
+  for (std::size_t k = 0; k < n; ++k) REQUIRE(sorted[k] == k);  // a permutation
+  ParticleStore<3> relabelled = p;
+  relabelled.permute(order);
+  std::vector<std::uint32_t> identity(n);
+  for (std::size_t k = 0; k < n; ++k) identity[k] = static_cast<std::uint32_t>(k);
+  const auto a = collisions_of<3>(p, box, identity);
+  const auto b = collisions_of<3>(relabelled, box, order);  // reported under the original labels
+  REQUIRE(a.size() == b.size());
+  for (std::size_t k = 0; k < a.size(); ++k) {
+    INFO("collision " << k);
+    REQUIRE(std::get<0>(a[k]) == std::get<0>(b[k]));
+    REQUIRE(std::get<1>(a[k]) == std::get<1>(b[k]));
+    REQUIRE(std::get<2>(a[k]) == Approx(std::get<2>(b[k])).epsilon(1e-9));
+  }
+}
