@@ -63,7 +63,8 @@ class LeesEdwardsBoundary {
       r[0] += offset(t);
       v[0] += shear_rate_ * ly;
     }
-    r[0] -= box_[0] * std::floor(r[0] / box_[0] + 0.5);
+    // after the image shift |r_x| < 2 L_x: two branch steps instead of floor() on the pair path
+    r[0] = minimum_image(minimum_image(r[0], box_[0]), box_[0]);
     for (int k = 2; k < D; ++k) r[k] = minimum_image(r[k], box_[k]);
   }
 

@@ -146,6 +146,38 @@ void write_double_attribute(hid_t object, const std::string& name, double value)
   H5Awrite(attr.id(), H5T_NATIVE_DOUBLE, &value);
 }
 
+void write_int64_attribute(hid_t object, const std::string& name, std::int64_t value) {
+  replace_attribute(object, name);
+  Handle space(H5Screate(H5S_SCALAR), H5Sclose, "make dataspace");
+  Handle attr(H5Acreate2(object, name.c_str(), H5T_STD_I64LE, space.id(), H5P_DEFAULT, H5P_DEFAULT), H5Aclose,
+              "create attribute " + name);
+  if (H5Awrite(attr.id(), H5T_NATIVE_INT64, &value) < 0) throw Error("HDF5: cannot write attribute " + name);
+}
+
+namespace {
+/// Reads a scalar numeric attribute of class `expected`, converted to `memtype`.
+template <class T>
+T read_scalar_attribute(hid_t object, const std::string& name, hid_t memtype, H5T_class_t expected) {
+  QuietErrors quiet;
+  if (H5Aexists(object, name.c_str()) <= 0) throw Error("attribute '" + name + "' is missing");
+  Handle attr(H5Aopen(object, name.c_str(), H5P_DEFAULT), H5Aclose, "open attribute " + name);
+  Handle type(H5Aget_type(attr.id()), H5Tclose, "get type");
+  Handle space(H5Aget_space(attr.id()), H5Sclose, "get dataspace");
+  if (H5Tget_class(type.id()) != expected || H5Sget_simple_extent_npoints(space.id()) != 1)
+    throw Error("attribute '" + name + "' is not a scalar of the expected type");
+  T value{};
+  if (H5Aread(attr.id(), memtype, &value) < 0) throw Error("cannot read attribute " + name);
+  return value;
+}
+}  // namespace
+
+double read_double_attribute(hid_t object, const std::string& name) {
+  return read_scalar_attribute<double>(object, name, H5T_NATIVE_DOUBLE, H5T_FLOAT);
+}
+std::int64_t read_int64_attribute(hid_t object, const std::string& name) {
+  return read_scalar_attribute<std::int64_t>(object, name, H5T_NATIVE_INT64, H5T_INTEGER);
+}
+
 std::string read_string_attribute(hid_t object, const std::string& name) {
   QuietErrors quiet;
   if (H5Aexists(object, name.c_str()) <= 0) throw Error("attribute '" + name + "' is missing");
@@ -193,6 +225,15 @@ void write_double_dataset(hid_t parent, const std::string& name, const std::vect
   if (H5Dwrite(set.id(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data()) < 0)
     throw Error("cannot write dataset " + name);
   if (!unit.empty()) write_string_attribute(set.id(), "unit", unit);
+}
+
+void write_int64_dataset(hid_t parent, const std::string& name, const std::vector<std::int64_t>& values,
+                         const std::vector<hsize_t>& shape) {
+  Handle space(H5Screate_simple(static_cast<int>(shape.size()), shape.data(), nullptr), H5Sclose, "make dataspace");
+  Handle set(H5Dcreate2(parent, name.c_str(), H5T_STD_I64LE, space.id(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
+             H5Dclose, "create dataset " + name);
+  if (H5Dwrite(set.id(), H5T_NATIVE_INT64, H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data()) < 0)
+    throw Error("cannot write dataset " + name);
 }
 
 std::vector<hsize_t> dataset_shape(hid_t parent, const std::string& name) {
@@ -304,6 +345,45 @@ TimeSeries::TimeSeries(hid_t file, const std::string& path, const std::vector<hs
   }
   value_ = extendable(group_.id(), "value", H5T_IEEE_F64LE, shape_, compress);
   if (!unit.empty()) write_string_attribute(value_.id(), "unit", unit);
+}
+
+TimeSeries TimeSeries::reopen(hid_t file, const std::string& path, const std::vector<hsize_t>& shape, bool owns_clock) {
+  QuietErrors quiet;
+  for (const char* part : {"/step", "/time", "/value"})
+    if (!exists(file, path + part)) throw Error("dataset '" + path + part + "' is missing");
+  TimeSeries t;
+  t.path_ = path;
+  t.shape_ = shape;
+  t.owns_clock_ = owns_clock;
+  t.group_ = open_group(file, path);
+  t.step_ = Handle(H5Dopen2(t.group_.id(), "step", H5P_DEFAULT), H5Dclose, "open " + path + "/step");
+  t.time_ = Handle(H5Dopen2(t.group_.id(), "time", H5P_DEFAULT), H5Dclose, "open " + path + "/time");
+  t.value_ = Handle(H5Dopen2(t.group_.id(), "value", H5P_DEFAULT), H5Dclose, "open " + path + "/value");
+  const std::vector<hsize_t> dims = dataset_shape(file, path + "/value");
+  std::vector<hsize_t> expected{dims.empty() ? 0 : dims[0]};
+  expected.insert(expected.end(), shape.begin(), shape.end());
+  if (dims != expected) throw Error("dataset '" + path + "/value' does not have the shape this run writes");
+  t.rows_ = dims[0];
+  return t;
+}
+
+void TimeSeries::truncate(hsize_t rows) {
+  auto shrink = [&](hid_t set, const std::vector<hsize_t>& row_shape, const char* what) {
+    Handle space(H5Dget_space(set), H5Sclose, "get dataspace");
+    std::vector<hsize_t> dims(row_shape.size() + 1);
+    H5Sget_simple_extent_dims(space.id(), dims.data(), nullptr);
+    if (dims[0] < rows)
+      throw Error(path_ + "/" + what + " holds " + std::to_string(dims[0]) + " rows, fewer than the " +
+                  std::to_string(rows) + " the checkpoint expects");
+    dims[0] = rows;
+    if (H5Dset_extent(set, dims.data()) < 0) throw Error("HDF5: cannot shrink " + path_ + "/" + what);
+  };
+  if (owns_clock_) {
+    shrink(step_.id(), {}, "step");
+    shrink(time_.id(), {}, "time");
+  }
+  shrink(value_.id(), shape_, "value");
+  rows_ = rows;
 }
 
 void TimeSeries::append(std::int64_t step, double time, const double* values) {

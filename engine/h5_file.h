@@ -57,12 +57,17 @@ void write_string_array_attribute(hid_t object, const std::string& name, const s
 void write_int_array_attribute(hid_t object, const std::string& name, const std::vector<int>& values);
 void write_int_attribute(hid_t object, const std::string& name, int value);
 void write_double_attribute(hid_t object, const std::string& name, double value);
+void write_int64_attribute(hid_t object, const std::string& name, std::int64_t value);
 std::string read_string_attribute(hid_t object, const std::string& name);
+double read_double_attribute(hid_t object, const std::string& name);
+std::int64_t read_int64_attribute(hid_t object, const std::string& name);
 
 void write_string_dataset(hid_t parent, const std::string& name, const std::string& value);
 std::string read_string_dataset(hid_t parent, const std::string& name);
 void write_double_dataset(hid_t parent, const std::string& name, const std::vector<double>& values,
                           const std::vector<hsize_t>& shape, const std::string& unit = "");
+void write_int64_dataset(hid_t parent, const std::string& name, const std::vector<std::int64_t>& values,
+                         const std::vector<hsize_t>& shape);
 
 /// Shape of a dataset; throws if it does not exist.
 std::vector<hsize_t> dataset_shape(hid_t parent, const std::string& name);
@@ -81,8 +86,14 @@ class TimeSeries {
   /// of `shared`, and append() must then be given the same step/time as `shared` (not re-written).
   TimeSeries(hid_t file, const std::string& path, const std::vector<hsize_t>& shape, const std::string& unit,
              bool compress, const TimeSeries* shared = nullptr);
+  /// Reopens the existing element at `path` (written by the constructor above) for appending;
+  /// `owns_clock` false when its step/time are hard links to another element's.
+  static TimeSeries reopen(hid_t file, const std::string& path, const std::vector<hsize_t>& shape, bool owns_clock);
   /// Appends one row; `values` has the product of `shape` entries.
   void append(std::int64_t step, double time, const double* values);
+  /// Shrinks the element to its first `rows` rows (rows written later are discarded; resume).
+  /// Throws if it holds fewer.
+  void truncate(hsize_t rows);
   hsize_t rows() const { return rows_; }
   const std::string& path() const { return path_; }
 

@@ -58,8 +58,32 @@ RunFileWriter::RunFileWriter(const std::string& path, const RunConfig& config, c
   }
 }
 
+RunFileWriter::RunFileWriter(const std::string& path, const Frame& layout, Rows rows)
+    : file_(h5::open_file_write(path)), dimension_(layout.dimension), particles_(layout.size()),
+      geometry_(layout.geometry), resuming_(true), resume_samples_(rows.samples) {
+  const hsize_t n = particles_, d = static_cast<hsize_t>(dimension_);
+  auto reopen = [&](const std::string& p, std::vector<hsize_t> shape, bool owns_clock) {
+    auto t = std::make_unique<h5::TimeSeries>(h5::TimeSeries::reopen(file_.id(), p, shape, owns_clock));
+    t->truncate(rows.frames);
+    return t;
+  };
+  position_ = reopen(run_file::position, {n, d}, true);
+  velocity_ = reopen(run_file::velocity, {n, d}, false);
+  edges_ = reopen(run_file::box_edges, {d, d}, false);
+  if (geometry_ == FrameGeometry::lees_edwards)
+    offset_ = reopen(std::string(run_file::lees_edwards_group) + "/offset", {}, false);
+}
+
 void RunFileWriter::declare_observable(const std::string& name, const std::vector<hsize_t>& shape,
                                        const std::string& unit) {
+  if (resuming_) {
+    auto t = std::make_unique<h5::TimeSeries>(
+        h5::TimeSeries::reopen(file_.id(), run_file::observable_path(name), shape, order_.empty()));
+    t->truncate(resume_samples_);
+    observables_[name] = std::move(t);
+    order_.push_back(name);
+    return;
+  }
   const h5::TimeSeries* clock = order_.empty() ? nullptr : observables_.at(order_.front()).get();
   observables_[name] =
       std::make_unique<h5::TimeSeries>(file_.id(), run_file::observable_path(name), shape, unit, false, clock);

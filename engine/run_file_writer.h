@@ -19,6 +19,17 @@ class RunFileWriter {
   RunFileWriter(const std::string& path, const RunConfig& config, const Frame& layout,
                 const std::map<std::string, std::string>& extra_parameters);
 
+  /// Row counts of a run file at a checkpoint (resume).
+  struct Rows {
+    hsize_t samples = 0;  ///< rows of every observable
+    hsize_t frames = 0;   ///< particle frames
+  };
+  /// Reopens a run file written by this class for a resumed run: every time series is shrunk back
+  /// to `rows` (rows written after the checkpoint are discarded), observables are re-declared with
+  /// declare_observable, which then opens and shrinks the existing ones. Throws h5::Error if the
+  /// file does not have the layout `layout` implies or holds fewer rows.
+  RunFileWriter(const std::string& path, const Frame& layout, Rows rows);
+
   /// Declares an observable (before the first append_observables): `shape` {} scalar, {D} vector, {D, D} tensor.
   void declare_observable(const std::string& name, const std::vector<hsize_t>& shape, const std::string& unit);
   /// Appends one sample of every declared observable (all share one step/time clock).
@@ -37,6 +48,8 @@ class RunFileWriter {
   std::vector<std::string> order_;
   std::map<std::string, std::unique_ptr<h5::TimeSeries>> observables_;
   std::unique_ptr<h5::TimeSeries> position_, velocity_, edges_, offset_;
+  bool resuming_ = false;
+  hsize_t resume_samples_ = 0;
 };
 
 }  // namespace grainflow
