@@ -1,10 +1,12 @@
 // grainflow run CONFIG.ini [--set section.key=value ...] [-o run.h5] [--quiet]
+// grainflow run --resume RUN.h5 [--quiet]   (continues from RUN.h5.checkpoint)
 #include <boost/program_options.hpp>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
 
 #include "apps/commands.h"
+#include "engine/checkpoint.h"
 #include "engine/config.h"
 #include "engine/h5_file.h"
 #include "engine/run_driver.h"
@@ -18,7 +20,10 @@ int command_run(const std::vector<std::string>& args) {
   opts.add_options()("help,h", "show this help and the configuration keys")(
       "set", po::value<std::vector<std::string>>()->composing(), "override a key: --set section.key=value")(
       "output,o", po::value<std::string>(), "run file to write (overrides output.file)")(
-      "quiet,q", "no progress display");
+      "quiet,q", "no progress display")(
+      "resume", po::value<std::string>(),
+      "continue RUN.h5 from its checkpoint RUN.h5.checkpoint (the configuration is the checkpoint's; "
+      "no CONFIG, --set or -o)");
   po::options_description hidden;
   hidden.add_options()("config", po::value<std::string>(), "configuration file");
   po::options_description all;
@@ -37,6 +42,39 @@ int command_run(const std::vector<std::string>& args) {
     std::cout << opts << "\nconfiguration keys (INI sections [system], [run], ... or --set section.key=value):\n";
     for (const auto& [key, help] : config_keys()) std::printf("  %-30s %s\n", key.c_str(), help.c_str());
     return exit_ok;
+  }
+  if (vm.count("resume")) {
+    if (vm.count("config") || vm.count("set") || vm.count("output")) {
+      report_error("run --resume takes no configuration file, --set or -o: the run continues with the "
+                   "configuration saved in its checkpoint");
+      return exit_bad_input;
+    }
+    RunOptions options;
+    options.resume = vm["resume"].as<std::string>();
+    options.progress = !vm.count("quiet");
+    try {
+      const RunSummary s = resume_run(options);
+      std::printf("%s: resumed, τ = %.2f collisions per particle, t = %.6g, T = %.6g, %.3g collisions/s (%.1f s)\n",
+                  s.output.c_str(), s.collisions_per_particle, s.time, s.final_temperature, s.collisions_per_second,
+                  s.wall_seconds);
+      if (s.collapsed) {
+        report_error(s.message);
+        return exit_stopped_early;
+      }
+      return exit_ok;
+    } catch (const CheckpointError& e) {
+      report_error(e.what());
+      return exit_bad_input;
+    } catch (const ConfigError& e) {
+      report_error(e.what());
+      return exit_bad_input;
+    } catch (const h5::Error& e) {
+      report_error("run --resume '" + options.resume + "': " + e.what());
+      return exit_bad_input;
+    } catch (const EventOrderViolation& e) {
+      report_error(std::string("event-order check failed: ") + e.what());
+      return exit_failure;
+    }
   }
   const std::string config_path = vm.count("config") ? vm["config"].as<std::string>() : "";
   const auto overrides = vm.count("set") ? vm["set"].as<std::vector<std::string>>() : std::vector<std::string>{};
@@ -69,6 +107,12 @@ int command_run(const std::vector<std::string>& args) {
     if (!existed) std::filesystem::remove(output);
     report_error("output.file = '" + output + "': " + e.what());
     return exit_bad_input;
+  } catch (const CheckpointError& e) {
+    report_error(e.what());
+    return exit_failure;
+  } catch (const EventOrderViolation& e) {
+    report_error(std::string("event-order check failed: ") + e.what());
+    return exit_failure;
   }
 }
 

@@ -8,6 +8,7 @@ add_library(grainflow_engine STATIC
   h5_file.cpp
   initial_state.cpp
   progress.cpp
+  checkpoint.cpp
   run_driver.cpp
   run_file_reader.cpp
   run_file_writer.cpp

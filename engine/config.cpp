@@ -30,6 +30,12 @@ const KeySpec key_specs[] = {
     {"system.initial_temperature", "1", "T0 > 0 (hcs, shear: initial temperature)"},
     {"run.collisions_per_particle", "100", "stop at τ = 2 × collisions / N, > 0"},
     {"run.time", "0", "optional stop time > 0 (0: stop by collisions only)"},
+    {"run.checkpoint_interval", "0",
+     "collisions per particle between checkpoints RUN.h5.checkpoint, ≥ 0 (0: off; taken at the first sample at or "
+     "after each multiple)"},
+    {"run.checkpoint_wall_seconds", "0",
+     "wall-clock seconds between checkpoints, ≥ 0 (0: off; taken at the next sample; rebuilds at every sample)"},
+    {"run.check_event_order", "false", "true | false: assert that events are processed in time order"},
     {"output.file", "run.h5", "run file path (H5MD); `-o` overrides"},
     {"output.sample_interval", "1", "collisions per particle between samples, > 0"},
     {"output.snapshot_interval", "0", "collisions per particle between particle snapshots, ≥ 0 (0: first and last)"},
@@ -131,6 +137,12 @@ RunConfig resolve(const po::variables_map& vm) {
   positive("system.initial_temperature", c.initial_temperature, "T0 > 0");
   positive("run.collisions_per_particle", c.collisions_per_particle, "τ > 0 collisions per particle");
   non_negative("run.time", c.time, "t ≥ 0 (0: no time limit)");
+  non_negative("run.checkpoint_interval", c.checkpoint_interval, "≥ 0 collisions per particle (0: off)");
+  non_negative("run.checkpoint_wall_seconds", c.checkpoint_wall_seconds, "≥ 0 seconds (0: off)");
+  const std::string& order = raw["run.check_event_order"];
+  if (order == "true" || order == "1") c.check_event_order = true;
+  else if (order == "false" || order == "0") c.check_event_order = false;
+  else reject("run.check_event_order", order, "true or false");
   positive("output.sample_interval", c.sample_interval, "> 0 collisions per particle");
   non_negative("output.snapshot_interval", c.snapshot_interval, "≥ 0 collisions per particle");
   non_negative("collision.tc_time", c.tc_time, "t_c ≥ 0 (0: TC model off)");
@@ -148,6 +160,29 @@ RunConfig resolve(const po::variables_map& vm) {
   if (c.sample_interval > c.collisions_per_particle)
     reject("output.sample_interval", raw["output.sample_interval"],
            "at most run.collisions_per_particle = " + raw["run.collisions_per_particle"]);
+  // Bounds that keep every derived count finite and every loop over samples short: values beyond
+  // them are typing errors in reduced units (T, γ̇, F, t_c of order 1), not physics.
+  auto at_most = [&](const char* key, double value, double limit, const char* allowed) {
+    if (!(std::abs(value) <= limit)) reject(key, raw[key], allowed);
+  };
+  at_most("run.collisions_per_particle", c.collisions_per_particle, 1e9, "0 < τ ≤ 10^9 collisions per particle");
+  at_most("run.time", c.time, 1e15, "0 ≤ t ≤ 10^15 (0: no time limit)");
+  at_most("system.initial_temperature", c.initial_temperature, 1e12, "0 < T0 ≤ 10^12");
+  at_most("shear.rate", c.shear_rate, 1e12, "0 < γ̇ ≤ 10^12");
+  at_most("conduction.cold_temperature", c.cold_temperature, 1e12, "0 < T_c ≤ 10^12");
+  at_most("conduction.hot_temperature", c.hot_temperature, 1e12, "0 < T_h ≤ 10^12");
+  at_most("conduction.external_force", c.external_force, 1e12, "|F_x| ≤ 10^12");
+  at_most("collision.tc_time", c.tc_time, 1e12, "0 ≤ t_c ≤ 10^12");
+  const double tau = c.collisions_per_particle;
+  if (tau / c.sample_interval > 1e8)
+    reject("output.sample_interval", raw["output.sample_interval"],
+           "≥ run.collisions_per_particle / 10^8 (at most 10^8 samples)");
+  if (c.snapshot_interval > 0.0 && tau / c.snapshot_interval > 1e6)
+    reject("output.snapshot_interval", raw["output.snapshot_interval"],
+           "0 or ≥ run.collisions_per_particle / 10^6 (at most 10^6 snapshots)");
+  if (c.checkpoint_interval > 0.0 && tau / c.checkpoint_interval > 1e8)
+    reject("run.checkpoint_interval", raw["run.checkpoint_interval"],
+           "0 or ≥ run.collisions_per_particle / 10^8 (at most 10^8 checkpoints)");
   return c;
 }
 

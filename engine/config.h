@@ -30,6 +30,15 @@ struct RunConfig {
   // [run]
   double collisions_per_particle = 100.0;  ///< stop at τ = 2 N_coll / N
   double time = 0.0;                       ///< optional stop time (0: unset)
+  /// Collisions per particle between checkpoints (0: off). A checkpoint is taken at the first
+  /// sample at or after each multiple (samples are the only points without open intervals), so
+  /// the effective interval is rounded up to a whole number of output.sample_interval.
+  double checkpoint_interval = 0.0;
+  /// Wall-clock seconds between checkpoints (0: off); taken at the first sample after it elapses.
+  /// The simulation is then rebuilt at every sample, so the trajectory does not depend on when
+  /// the wall-clock checkpoints happen to fall.
+  double checkpoint_wall_seconds = 0.0;
+  bool check_event_order = false;          ///< assertion mode: every event time ≥ the previous one
   // [output]
   std::string file = "run.h5";
   double sample_interval = 1.0;      ///< collisions per particle between samples

@@ -1,21 +1,27 @@
 #include "engine/run_driver.h"
 
+#include <unistd.h>
+
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <memory>
 #include <optional>
 #include <sstream>
+#include <type_traits>
 
 #include "engine/boundary_lees_edwards.h"
 #include "engine/boundary_periodic.h"
 #include "engine/boundary_thermal_walls.h"
+#include "engine/checkpoint.h"
 #include "engine/observe_strips.h"
 #include "engine/observe_stress.h"
 #include "engine/observe_thermo.h"
 #include "engine/observe_walls.h"
 #include "engine/prepare_state.h"
 #include "engine/progress.h"
+#include "engine/run_file_reader.h"
 #include "engine/run_file_schema.h"
 #include "engine/run_file_writer.h"
 
@@ -67,23 +73,56 @@ Frame make_frame(const SystemView<D>& s, FrameGeometry geometry, double shear_ra
 }
 
 template <class B>
+constexpr bool is_lees_edwards = std::is_same_v<B, LeesEdwardsBoundary<2>> || std::is_same_v<B, LeesEdwardsBoundary<3>>;
+template <class B>
+constexpr bool is_thermal_walls = std::is_same_v<B, ThermalWallBoundary<2>> || std::is_same_v<B, ThermalWallBoundary<3>>;
+
+template <class B>
 double offset_of(const B& b, double t) {
-  if constexpr (std::is_same_v<B, LeesEdwardsBoundary<2>> || std::is_same_v<B, LeesEdwardsBoundary<3>>)
+  if constexpr (is_lees_edwards<B>)
     return b.offset(t);
   else
     return 0.0;
+}
+
+/// A label unique to one run file, shared by its checkpoints: a checkpoint left over from an
+/// earlier run of the same path is refused instead of being resumed into the wrong file.
+std::string new_run_id() {
+  const auto ns = std::chrono::system_clock::now().time_since_epoch().count();
+  char text[64];
+  std::snprintf(text, sizeof text, "%llx-%lx", static_cast<unsigned long long>(ns), static_cast<long>(::getpid()));
+  return text;
+}
+
+/// Particles of a checkpoint, as the Simulation constructor takes them (clocks and cells are set there).
+template <int D>
+ParticleStore<D> particles_of(const CheckpointState& cp) {
+  ParticleStore<D> p;
+  const std::size_t n = cp.particles();
+  p.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    for (int k = 0; k < D; ++k) {
+      p.position[i][k] = cp.position[i * D + static_cast<std::size_t>(k)];
+      p.velocity[i][k] = cp.velocity[i * D + static_cast<std::size_t>(k)];
+    }
+    p.counter[i] = cp.counter[i];
+    p.last_collision[i] = cp.last_collision[i];
+  }
+  return p;
 }
 
 /// The common sampling loop for every geometry.
 template <int D, class Boundary>
 RunSummary run_system(const RunConfig& cfg, const RunOptions& opt, Boundary boundary, ParticleStore<D> particles,
                       const Kinematics<D>& kin, FrameGeometry geometry, std::map<std::string, std::string> extra,
-                      double preparation_seconds) {
+                      double preparation_seconds, const CheckpointState* resume) {
   SimulationSettings<D> settings;
   settings.rule.restitution = cfg.restitution;
   settings.rule.tc_time = cfg.tc_time;
   settings.acceleration = kin.acceleration;
-  Simulation<D, Boundary> sim(std::move(boundary), std::move(particles), settings);
+  settings.check_event_order = cfg.check_event_order;
+  Simulation<D, Boundary> sim(std::move(boundary), std::move(particles), settings, resume ? resume->time : 0.0);
+  if (resume) sim.restore_counters(resume->counters);
 
   const std::size_t n = static_cast<std::size_t>(cfg.particles);
   const Vec<D> box = sim.boundary().box();
@@ -109,11 +148,14 @@ RunSummary run_system(const RunConfig& cfg, const RunOptions& opt, Boundary boun
   }
 
   RunSummary summary;
-  summary.output = opt.output.empty() ? cfg.file : opt.output;
+  summary.output = resume ? opt.resume : opt.output.empty() ? cfg.file : opt.output;
   summary.preparation_seconds = preparation_seconds;
-  RunFileWriter writer(summary.output, cfg,
-                       make_frame<D>(sim.view(), geometry, kin.shear_rate, offset_of(sim.boundary(), sim.time())),
-                       extra);
+  const std::string checkpoint_file = checkpoint_path(summary.output);
+  const std::string run_id = resume ? resume->run_id : new_run_id();
+  const Frame layout = make_frame<D>(sim.view(), geometry, kin.shear_rate, offset_of(sim.boundary(), sim.time()));
+  if (!resume) std::filesystem::remove(checkpoint_file);  // left over from an earlier run of this path
+  RunFileWriter writer = resume ? RunFileWriter(summary.output, layout, {resume->samples_written, resume->frames_written})
+                                : RunFileWriter(summary.output, cfg, layout, extra);
   namespace ob = run_file::observable;
   const hsize_t d = D;
   writer.declare_observable(ob::collisions_per_particle, {}, run_file::dimensionless);
@@ -139,11 +181,22 @@ RunSummary run_system(const RunConfig& cfg, const RunOptions& opt, Boundary boun
     writer.declare_observable(st::pressure_xx_collisional, {np}, run_file::pressure_unit);
   }
   writer.write_parameter("status", "running");
+  writer.write_parameter("run_id", run_id);
+  writer.flush();
 
   const auto target_collisions = static_cast<std::uint64_t>(std::llround(cfg.collisions_per_particle * n / 2.0));
   auto collisions_at = [&](double tau) { return static_cast<std::uint64_t>(std::llround(tau * n / 2.0)); };
-  std::uint64_t sample_index = 0, snapshot_index = 0;
+  std::uint64_t sample_index = 0, snapshot_index = 0, checkpoint_index = 1;
   std::uint64_t last_tc = 0, last_coll = 0;
+  std::uint64_t samples_written = 0, frames_written = 0;
+  if (resume) {
+    snapshot_index = resume->snapshot_index;
+    checkpoint_index = resume->checkpoint_index;
+    last_tc = resume->last_sample_elastic_by_tc;
+    last_coll = resume->last_sample_collisions;
+    samples_written = resume->samples_written;
+    frames_written = resume->frames_written;
+  }
 
   auto sample = [&](const SystemView<D>& s, bool force_snapshot) {
     const ThermoSample<D> th = measure_thermo<D>(s, kin);
@@ -179,11 +232,13 @@ RunSummary run_system(const RunConfig& cfg, const RunOptions& opt, Boundary boun
       row[st::pressure_xx_collisional] = std::move(prof.pressure_xx_collisional);
     }
     writer.append_observables(static_cast<std::int64_t>(s.collisions), s.time, row);
+    ++samples_written;
     const bool snapshot_due =
         cfg.snapshot_interval > 0.0 && tau + 1e-9 >= static_cast<double>(snapshot_index) * cfg.snapshot_interval;
     if (force_snapshot || snapshot_due) {
       writer.append_frame(static_cast<std::int64_t>(s.collisions),
                           make_frame<D>(s, geometry, kin.shear_rate, offset_of(sim.boundary(), s.time)));
+      ++frames_written;
       while (cfg.snapshot_interval > 0.0 &&
              static_cast<double>(snapshot_index) * cfg.snapshot_interval <= tau + 1e-9)
         ++snapshot_index;
@@ -193,12 +248,48 @@ RunSummary run_system(const RunConfig& cfg, const RunOptions& opt, Boundary boun
     return tau;
   };
 
-  sample(sim.view(), true);
+  auto last_checkpoint = Clock::now();
+  // The full state at a sample boundary (every observer has just closed its interval), after
+  // rebuild(): a Simulation constructed from it runs the same events as this one from here on.
+  auto take_checkpoint = [&](auto& s) {
+    s.rebuild();
+    CheckpointState cp;
+    cp.run_id = run_id;
+    cp.config_ini = cfg.to_ini();
+    cp.dimension = D;
+    cp.time = s.time();
+    cp.counters = s.counters();
+    const ParticleStore<D>& p = s.particles();
+    cp.position.resize(n * D);
+    cp.velocity.resize(n * D);
+    for (std::size_t i = 0; i < n; ++i)
+      for (int k = 0; k < D; ++k) {
+        cp.position[i * D + static_cast<std::size_t>(k)] = p.position[i][k];
+        cp.velocity[i * D + static_cast<std::size_t>(k)] = p.velocity[i][k];
+      }
+    cp.last_collision = p.last_collision;
+    cp.counter = p.counter;
+    if constexpr (is_thermal_walls<Boundary>) cp.wall_rng = s.boundary().rng().state();
+    if constexpr (is_lees_edwards<Boundary>) cp.shear_offset = s.boundary().offset(s.time());
+    cp.sample_index = sample_index;
+    cp.snapshot_index = snapshot_index;
+    cp.checkpoint_index = checkpoint_index;
+    cp.last_sample_elastic_by_tc = last_tc;
+    cp.last_sample_collisions = last_coll;
+    cp.samples_written = samples_written;
+    cp.frames_written = frames_written;
+    write_checkpoint(checkpoint_file, cp);
+    ++summary.checkpoints;
+    last_checkpoint = Clock::now();
+  };
+  const bool checkpoints_by_wall = cfg.checkpoint_wall_seconds > 0.0;
+
+  if (!resume) sample(sim.view(), true);
   Progress progress("run " + to_string(cfg.geometry) + " N=" + std::to_string(n), cfg.collisions_per_particle,
                     opt.progress);
   const auto t0 = Clock::now();
   if (cfg.time > 0.0) sim.set_time_trigger(cfg.time);
-  sample_index = 1;
+  sample_index = resume ? resume->sample_index : 1;
   sim.set_collision_trigger(std::min(target_collisions, collisions_at(sample_index * cfg.sample_interval)));
   try {
     sim.run([&](auto& s) {
@@ -209,6 +300,14 @@ RunSummary run_system(const RunConfig& cfg, const RunOptions& opt, Boundary boun
       progress.update(tau, detail);
       if (done) return false;
       while (collisions_at(sample_index * cfg.sample_interval) <= s.collisions()) ++sample_index;
+      const bool due_by_collisions = cfg.checkpoint_interval > 0.0 &&
+                                     s.collisions() >= collisions_at(checkpoint_index * cfg.checkpoint_interval);
+      if (due_by_collisions)
+        while (collisions_at(checkpoint_index * cfg.checkpoint_interval) <= s.collisions()) ++checkpoint_index;
+      if (due_by_collisions || (checkpoints_by_wall && seconds_since(last_checkpoint) >= cfg.checkpoint_wall_seconds))
+        take_checkpoint(s);
+      else if (checkpoints_by_wall)
+        s.rebuild();  // every sample is a potential checkpoint: keep the trajectory independent of the clock
       s.set_collision_trigger(std::min(target_collisions, collisions_at(sample_index * cfg.sample_interval)));
       return true;
     });
@@ -222,6 +321,8 @@ RunSummary run_system(const RunConfig& cfg, const RunOptions& opt, Boundary boun
     writer.write_parameter("status", std::string("collapsed: ") + e.what());
   }
   writer.flush();
+  // The run file is final: a checkpoint could only resume into rows that no longer exist.
+  std::filesystem::remove(checkpoint_file);
   summary.wall_seconds = seconds_since(t0);
   summary.collisions_per_particle = 2.0 * static_cast<double>(sim.collisions()) / static_cast<double>(n);
   summary.time = sim.time();
@@ -235,7 +336,7 @@ RunSummary run_system(const RunConfig& cfg, const RunOptions& opt, Boundary boun
 }
 
 template <int D>
-RunSummary run_dimension(const RunConfig& cfg, const RunOptions& opt) {
+RunSummary run_dimension(const RunConfig& cfg, const RunOptions& opt, const CheckpointState* resume) {
   const Vec<D> box = box_for<D>(cfg);
   const std::size_t n = static_cast<std::size_t>(cfg.particles);
   Rng rng(cfg.seed);
@@ -251,13 +352,41 @@ RunSummary run_dimension(const RunConfig& cfg, const RunOptions& opt) {
     extra["preparation.collisions"] = std::to_string(report.collisions);
   };
   try {
+    if (resume) {  // the state comes from the checkpoint; the boundaries as they were built at t = 0
+      if (resume->particles() != n || resume->dimension != D)
+        throw CheckpointError("the checkpoint holds " + std::to_string(resume->particles()) + " particles in " +
+                              std::to_string(resume->dimension) + "D, its configuration says " + std::to_string(n) +
+                              " in " + std::to_string(D) + "D");
+      switch (cfg.geometry) {
+        case Geometry::hcs:
+          return run_system<D>(cfg, opt, PeriodicBoundary<D>(box), particles_of<D>(*resume), Kinematics<D>{},
+                               FrameGeometry::periodic, extra, 0.0, resume);
+        case Geometry::shear: {
+          Kinematics<D> kin;
+          kin.shear_rate = cfg.shear_rate;
+          kin.shear_centre = 0.5 * box[1];
+          return run_system<D>(
+              cfg, opt, LeesEdwardsBoundary<D>(box, cfg.shear_rate, resume->shear_start_time, resume->shear_start_offset),
+              particles_of<D>(*resume), kin, FrameGeometry::lees_edwards, extra, 0.0, resume);
+        }
+        case Geometry::conduction: {
+          Kinematics<D> kin;
+          kin.acceleration[0] = cfg.external_force;
+          Rng wall_rng;
+          wall_rng.restore(resume->wall_rng);
+          return run_system<D>(
+              cfg, opt, ThermalWallBoundary<D>(box, 1.0, cfg.cold_temperature, cfg.hot_temperature, 1.0, wall_rng),
+              particles_of<D>(*resume), kin, FrameGeometry::walls_x, extra, 0.0, resume);
+        }
+      }
+    }
     switch (cfg.geometry) {
       case Geometry::hcs: {
         auto p = prepare_particles<D, PeriodicBoundary<D>>(
             n, box, 1.0, {}, cfg.initial_temperature, rng, [&] { return PeriodicBoundary<D>(box); }, report);
         note_preparation();
         return run_system<D>(cfg, opt, PeriodicBoundary<D>(box), std::move(p), Kinematics<D>{},
-                             FrameGeometry::periodic, extra, seconds_since(t0));
+                             FrameGeometry::periodic, extra, seconds_since(t0), nullptr);
       }
       case Geometry::shear: {
         Kinematics<D> kin;
@@ -268,7 +397,7 @@ RunSummary run_dimension(const RunConfig& cfg, const RunOptions& opt) {
         for (std::size_t i = 0; i < p.size(); ++i) p.velocity[i] += kin.streaming_velocity(p.position[i]);
         note_preparation();
         return run_system<D>(cfg, opt, LeesEdwardsBoundary<D>(box, cfg.shear_rate), std::move(p), kin,
-                             FrameGeometry::lees_edwards, extra, seconds_since(t0));
+                             FrameGeometry::lees_edwards, extra, seconds_since(t0), nullptr);
       }
       case Geometry::conduction: {
         Kinematics<D> kin;
@@ -283,7 +412,7 @@ RunSummary run_dimension(const RunConfig& cfg, const RunOptions& opt) {
         note_preparation();
         return run_system<D>(cfg, opt,
                              ThermalWallBoundary<D>(box, 1.0, cfg.cold_temperature, cfg.hot_temperature, 1.0, wall_rng),
-                             std::move(p), kin, FrameGeometry::walls_x, extra, seconds_since(t0));
+                             std::move(p), kin, FrameGeometry::walls_x, extra, seconds_since(t0), nullptr);
       }
     }
   } catch (const std::invalid_argument& e) {
@@ -296,6 +425,7 @@ RunSummary run_dimension(const RunConfig& cfg, const RunOptions& opt) {
 }  // namespace
 
 RunSummary execute_run(const RunConfig& config, const RunOptions& options) {
+  if (!options.resume.empty()) throw ConfigError("execute_run: use resume_run for --resume");
   if (config.geometry == Geometry::conduction) {
     const double l_x = config.dimension == 3 ? box_for<3>(config)[0] : box_for<2>(config)[0];
     const double drop = std::abs(config.external_force) * l_x / config.cold_temperature;
@@ -308,7 +438,46 @@ RunSummary execute_run(const RunConfig& config, const RunOptions& options) {
       config.collisions_per_particle > 1e6)
     throw ConfigError("elastic simple shear (system.restitution = 1) heats without bound and has no steady state; "
                       "set run.collisions_per_particle ≤ 1e6 or run.time");
-  return config.dimension == 3 ? run_dimension<3>(config, options) : run_dimension<2>(config, options);
+  return config.dimension == 3 ? run_dimension<3>(config, options, nullptr) : run_dimension<2>(config, options, nullptr);
+}
+
+RunSummary resume_run(const RunOptions& options) {
+  const std::string& run_file = options.resume;
+  const std::string cp_file = checkpoint_path(run_file);
+  if (!std::filesystem::exists(run_file)) throw CheckpointError("cannot resume: run file '" + run_file + "' does not exist");
+  if (!std::filesystem::exists(cp_file)) {
+    std::string status;
+    try {
+      status = RunFileReader(run_file).parameter("status");
+    } catch (const RunFileError&) {
+    }
+    if (status == "complete" || status.rfind("collapsed", 0) == 0)
+      throw CheckpointError("cannot resume '" + run_file + "': the run has finished (status " + status + ")");
+    throw CheckpointError("cannot resume '" + run_file + "': no checkpoint '" + cp_file +
+                          "' (set run.checkpoint_interval or run.checkpoint_wall_seconds; the run was stopped before "
+                          "its first checkpoint)");
+  }
+  const CheckpointState cp = read_checkpoint(cp_file);
+  RunConfig config;
+  try {
+    config = parse_config_text(cp.config_ini, {});
+  } catch (const ConfigError& e) {
+    throw CheckpointError("checkpoint '" + cp_file + "' holds an invalid configuration: " + e.what());
+  }
+  std::string file_id;
+  try {
+    file_id = RunFileReader(run_file).parameter("run_id");
+  } catch (const RunFileError& e) {
+    throw CheckpointError("cannot resume into '" + run_file + "': " + e.what());
+  }
+  if (file_id != cp.run_id)
+    throw CheckpointError("checkpoint '" + cp_file + "' belongs to another run than '" + run_file + "' (run_id " +
+                          cp.run_id + " vs " + file_id + ")");
+  try {
+    return config.dimension == 3 ? run_dimension<3>(config, options, &cp) : run_dimension<2>(config, options, &cp);
+  } catch (const h5::Error& e) {
+    throw CheckpointError("cannot resume into '" + run_file + "': " + e.what());
+  }
 }
 
 }  // namespace grainflow

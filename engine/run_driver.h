@@ -11,6 +11,7 @@ namespace grainflow {
 struct RunOptions {
   std::string output;     ///< run-file path (overrides output.file when non-empty)
   bool progress = true;   ///< progress display on stderr
+  std::string resume;     ///< resume_run: the run file RUN.h5 whose RUN.h5.checkpoint to continue from
 };
 
 struct RunSummary {
@@ -22,11 +23,19 @@ struct RunSummary {
   double collisions_per_second = 0.0;
   double final_temperature = 0.0;
   bool collapsed = false;                ///< stopped by the inelastic-collapse guard
+  int checkpoints = 0;                   ///< checkpoints written by this process
   std::string message;                   ///< why it stopped
 };
 
 /// Runs the configured simulation. Throws ConfigError for configurations that cannot be built
 /// (before any file is created); returns a summary with `collapsed` set if the collapse guard fired.
 RunSummary execute_run(const RunConfig& config, const RunOptions& options);
+
+/// Continues the run file `options.resume` from its checkpoint RUN.h5.checkpoint: every time
+/// series is cut back to the rows the checkpoint had seen, the state and the sampling loop are
+/// restored, and the run goes on exactly as the uninterrupted run would have (bit-identical
+/// positions, velocities and observables). The configuration is the checkpoint's copy.
+/// Throws CheckpointError (checkpoint.h) when there is nothing valid to resume.
+RunSummary resume_run(const RunOptions& options);
 
 }  // namespace grainflow

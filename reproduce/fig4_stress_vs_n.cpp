@@ -27,7 +27,7 @@ struct Sweep {
 };
 Sweep sweep(Quality q) {
   if (q == Quality::quick) return {{108, 256, 500, 1372, 2744, 5488}, 2, 1000};
-  return {{108, 256, 500, 1372, 2744, 5488, 10976, 21952}, 4, 3000};
+  return {{108, 256, 500, 1372, 2744, 5488, 10976, 21952}, 3, 2000};
 }
 
 std::vector<RunSpec> plan(Quality q) {

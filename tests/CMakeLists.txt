@@ -1,7 +1,8 @@
 # Catch2 v2 (Debian 12 ships 2.13). One shared main; each area adds executables with
 # grainflow_add_tests(NAME LABEL SOURCES...), and every TEST_CASE becomes a ctest test with that label.
 # Labels: unit (fast, pure), physics (validation against reference/physics.md, CI subset),
-# physics_long (long validation, not in CI), render (needs an off-screen GL context).
+# physics_long (long validation, not in CI), render (needs an off-screen GL context), recipe (whole
+# workflows: every figure at quick quality with its checks, Snakemake, MDAnalysis).
 find_package(Catch2 2 REQUIRED)
 include(Catch)
 
@@ -16,7 +17,7 @@ function(grainflow_add_tests name label)
     WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 endfunction()
 
-foreach(area engine analysis render apps reproduce)
+foreach(area engine analysis render apps reproduce workflow)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
     add_subdirectory(${area})
   endif()

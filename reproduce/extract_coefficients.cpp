@@ -1,0 +1,379 @@
+#include "reproduce/extract_coefficients.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "analysis/conduction_profiles.h"
+#include "analysis/haff.h"
+#include "analysis/kinetic_theory.h"
+#include "analysis/statistics.h"
+#include "engine/run_file_reader.h"
+#include "engine/run_file_schema.h"
+#include "reproduce/run_data.h"
+#include "reproduce/snapshot_helpers.h"
+
+namespace grainflow::reproduce {
+namespace {
+
+constexpr double pi = 3.14159265358979323846;
+
+/// η0 = (5/(16σ²))√(mT/π) with σ = m = 1.
+double dilute_viscosity(double temperature) { return 5.0 / 16.0 * std::sqrt(temperature / pi); }
+/// κ0 = 15η0/(4m).
+double dilute_conductivity(double temperature) { return 15.0 / 4.0 * dilute_viscosity(temperature); }
+double density_of(double phi) { return analysis::number_density(3, phi); }
+double phi_of(double n) { return analysis::solid_fraction(3, n); }
+
+double interpolate(const std::vector<double>& x, const std::vector<double>& y, double at) {
+  for (std::size_t k = 0; k + 1 < x.size(); ++k)
+    if (at >= x[k] && at <= x[k + 1]) return y[k] + (y[k + 1] - y[k]) * (at - x[k]) / (x[k + 1] - x[k]);
+  return NAN;
+}
+
+/// Inhomogeneity index of the frame whose τ is nearest `tau` (the last frame if tau is empty).
+std::optional<double> frame_inhomogeneity(const RunFileReader& run, std::optional<double> tau) {
+  if (run.frame_count() == 0) return std::nullopt;
+  std::size_t best = run.frame_count() - 1;
+  if (tau) {
+    double distance = INFINITY;
+    for (std::size_t k = 0; k < run.frame_count(); ++k) {
+      const double d = std::abs(run.frame(k).collisions_per_particle - *tau);
+      if (d < distance) {
+        distance = d;
+        best = k;
+      }
+    }
+  }
+  return diagnose(run.frame(best)).inhomogeneity;
+}
+
+std::string locate_or_empty(const RunLocator& locate, const RunSpec& r) {
+  try {
+    return locate(r);
+  } catch (const std::exception&) {
+    return {};
+  }
+}
+
+}  // namespace
+
+CoolingRun measure_cooling_series(const std::vector<double>& tau, const std::vector<double>& time,
+                                  const std::vector<double>& temperature, double phi, double fit_begin,
+                                  double fit_end) {
+  CoolingRun c;
+  const analysis::HaffFit fit = analysis::fit_haff(tau, temperature, fit_begin, fit_end);
+  c.slope = fit.slope;
+  const double n = density_of(phi);
+  double sum = 0.0;
+  int count = 0;
+  for (std::size_t i = 1; i + 1 < tau.size(); ++i) {
+    if (tau[i] < fit_begin || tau[i] > fit_end) continue;
+    const double dt = time[i + 1] - time[i - 1];
+    if (!(dt > 0.0) || !(temperature[i] > 0.0)) continue;
+    const double omega = (tau[i + 1] - tau[i - 1]) / dt;  // measured collision frequency per particle
+    sum += omega * dilute_viscosity(temperature[i]) / (n * temperature[i]);
+    ++count;
+  }
+  if (count == 0) throw std::invalid_argument("no samples inside the Haff window");
+  c.frequency_ratio = sum / count;
+  c.reduced_cooling_rate = -c.slope * c.frequency_ratio;
+  // Onset test: a fit over the first half of the window, and the departure from it.
+  const analysis::HaffFit first_half = analysis::fit_haff(tau, temperature, fit_begin, 0.5 * (fit_begin + fit_end));
+  if (const auto onset = analysis::detect_haff_onset(tau, temperature, first_half)) c.onset_tau = onset->tau;
+  return c;
+}
+
+CoolingRun measure_cooling_run(const std::string& run_file, double phi, double fit_begin, double fit_end) {
+  const RunFileReader run(run_file);
+  const ScalarSeries t = read_scalar(run, run_file::observable::temperature);
+  CoolingRun c = measure_cooling_series(t.tau, t.time, t.value, phi, fit_begin, fit_end);
+  c.inhomogeneity = frame_inhomogeneity(run, fit_end);
+  return c;
+}
+
+Measured measure_cooling(const PointPlan& point, const RunLocator& locate) {
+  Measured m;
+  m.packing_fraction = point.packing_fraction;
+  m.reference = analysis::gd99_reduced(point.packing_fraction, point.restitution).cooling_rate;
+  if (!point.cooling) return m;
+  const CoolingDesign& c = *point.cooling;
+  auto collect = [&](const std::vector<RunSpec>& runs, std::vector<double>& values, ClusteringInputs* in) {
+    for (const RunSpec& r : runs) {
+      const std::string path = locate_or_empty(locate, r);
+      if (path.empty()) {
+        m.note += "run " + r.label + " missing; ";
+        continue;
+      }
+      try {
+        const CoolingRun cr = measure_cooling_run(path, point.packing_fraction, c.fit_begin, c.fit_end);
+        values.push_back(cr.reduced_cooling_rate);
+        if (in) {
+          if (cr.onset_tau && (!in->onset_tau || *cr.onset_tau < *in->onset_tau)) in->onset_tau = cr.onset_tau;
+          if (cr.inhomogeneity && (!in->inhomogeneity || *cr.inhomogeneity > *in->inhomogeneity))
+            in->inhomogeneity = cr.inhomogeneity;
+        }
+      } catch (const std::exception& e) {
+        m.note += "run " + r.label + ": " + e.what() + "; ";
+      }
+    }
+  };
+  ClusteringInputs in;
+  in.window_end = c.fit_end;
+  in.box_length = c.box_length;
+  in.critical_vortex = c.critical_vortex;
+  in.critical_cluster = c.critical_cluster;
+  std::vector<double> main_values, second_values;
+  collect(c.runs, main_values, &in);
+  collect(c.second_runs, second_values, nullptr);
+  if (main_values.empty()) return m;
+  const SeedMean a = seed_mean(main_values);
+  m.value = a.mean;
+  m.standard_error = a.standard_error;
+  in.value = a.mean;
+  in.standard_error = a.standard_error;
+  if (!second_values.empty()) {
+    const SeedMean b = seed_mean(second_values);
+    in.second_value = b.mean;
+    in.second_standard_error = b.standard_error;
+    in.second_box_length = c.second_box_length;
+  }
+  m.flags = clustering_flags(in);
+  return m;
+}
+
+ShearPoint measure_shear(const PointPlan& point, const RunLocator& locate) {
+  ShearPoint s;
+  const double phi = point.packing_fraction, e = point.restitution;
+  const analysis::Gd99Reduced gd = analysis::gd99_reduced(phi, e);
+  const analysis::LunFunctions lun = analysis::lun_functions(phi, e);
+  for (Measured* m : {&s.viscosity, &s.pressure}) m->packing_fraction = phi;
+  s.viscosity.reference = gd.shear_viscosity;
+  s.viscosity.lun = 96.0 * lun.shear_stress / (5.0 * std::sqrt(pi));  // ρ_p σ√T f2 / η0 with ρ_p = 6/π
+  s.pressure.reference = gd.pressure;
+  s.pressure.lun = lun.pressure / phi;  // ρ_p T f1/(nT)
+  if (e < 1.0) s.reduced_shear_rate_gd99 = analysis::steady_shear_reduced_rate(phi, e);
+  if (!point.shear) return s;
+  const double n = density_of(phi);
+  std::vector<double> eta, pressure, shear_rate, eta_se, pressure_se;
+  std::optional<double> inhomogeneity;
+  for (const RunSpec& r : point.shear->runs) {
+    const std::string path = locate_or_empty(locate, r);
+    if (path.empty()) {
+      s.viscosity.note += "run " + r.label + " missing; ";
+      continue;
+    }
+    try {
+      const RunFileReader run(path);
+      const double gamma = run.config().shear_rate;
+      const ObservableSeries p = run.observable(run_file::observable::pressure_tensor);
+      const ScalarSeries t = read_scalar(run, run_file::observable::temperature);
+      std::vector<double> eta_i, p_i, a_i;
+      const std::size_t rows = std::min(p.rows(), t.value.size());
+      for (std::size_t k = 1; k < rows; ++k) {
+        if (t.tau[k] < point.shear->discard) continue;
+        // P is averaged over the interval (k−1, k]: use the interval's mean temperature
+        const double temp = 0.5 * (t.value[k - 1] + t.value[k]);
+        eta_i.push_back(-p.at(k, 1) / (gamma * dilute_viscosity(temp)));
+        p_i.push_back((p.at(k, 0) + p.at(k, 4) + p.at(k, 8)) / 3.0 / (n * temp));
+        a_i.push_back(gamma * dilute_viscosity(temp) / (n * temp));
+      }
+      if (eta_i.size() < 2 * analysis::default_block_count) throw std::invalid_argument("too few steady samples");
+      const std::size_t start = analysis::mser_transient_end(eta_i).truncation_index;
+      auto tail = [&](const std::vector<double>& v) { return std::vector<double>(v.begin() + start, v.end()); };
+      const auto be = analysis::block_average(tail(eta_i)), bp = analysis::block_average(tail(p_i)),
+                 ba = analysis::block_average(tail(a_i));
+      eta.push_back(be.mean);
+      eta_se.push_back(be.standard_error);
+      pressure.push_back(bp.mean);
+      pressure_se.push_back(bp.standard_error);
+      shear_rate.push_back(ba.mean);
+      const auto inh = frame_inhomogeneity(run, std::nullopt);
+      if (inh && (!inhomogeneity || *inh > *inhomogeneity)) inhomogeneity = inh;
+    } catch (const std::exception& ex) {
+      s.viscosity.note += "run " + r.label + ": " + ex.what() + "; ";
+    }
+  }
+  if (eta.empty()) return s;
+  // Error: the seed scatter when there are several seeds, never below the block-average error of the mean.
+  auto combine = [](const std::vector<double>& v, const std::vector<double>& se, Measured& m) {
+    const SeedMean sm = seed_mean(v);
+    double block = 0.0;
+    for (double x : se) block += x * x;
+    block = std::sqrt(block) / static_cast<double>(se.size());
+    m.value = sm.mean;
+    m.standard_error = std::max(sm.standard_error, block);
+  };
+  combine(eta, eta_se, s.viscosity);
+  combine(pressure, pressure_se, s.pressure);
+  const SeedMean a = seed_mean(shear_rate);
+  s.reduced_shear_rate = a.mean;
+  s.reduced_shear_rate_se = a.standard_error;
+  ClusteringInputs in;
+  in.inhomogeneity = inhomogeneity;
+  KnudsenInputs kn;
+  kn.reduced_shear_rate = s.reduced_shear_rate;
+  for (Measured* m : {&s.viscosity, &s.pressure}) {
+    m->flags = clustering_flags(in);
+    for (const TrapFlag& f : knudsen_flags(kn)) m->flags.push_back(f);
+  }
+  return s;
+}
+
+namespace {
+
+struct ConductionRunData {
+  analysis::ConductionProfiles profiles;
+  std::vector<double> phi_local;
+  KnudsenInputs knudsen;
+  IdentifiabilityInputs identifiability;
+  double bulk_phi = NAN;
+};
+
+ConductionRunData analyse_run(const std::string& path, bool force) {
+  ConductionRunData d;
+  d.profiles = analysis::analyse_conduction(read_strips(RunFileReader(path)));
+  const auto& p = d.profiles;
+  int bulk = 0;
+  double kn = 0.0, phi_sum = 0.0;
+  for (std::size_t i = 0; i < p.bulk.size(); ++i) {
+    d.phi_local.push_back(phi_of(p.number_density.value[i]));
+    if (!p.bulk[i]) continue;
+    ++bulk;
+    phi_sum += d.phi_local.back();
+    const double lambda = p.mean_free_path[i];
+    kn = std::max(kn, lambda * std::abs(p.temperature_gradient.value[i]) / p.temperature.value[i]);
+    kn = std::max(kn, lambda * std::abs(p.density_gradient.value[i]) / p.number_density.value[i]);
+  }
+  d.bulk_phi = bulk ? phi_sum / bulk : NAN;
+  d.knudsen.bulk_strips = bulk;
+  d.knudsen.total_strips = static_cast<int>(p.bulk.size());
+  d.knudsen.largest_knudsen = kn;
+  d.knudsen.navier_stokes_error = p.navier_stokes_bulk_error;
+  const auto& two = p.flux_laws.two_coefficient;
+  d.identifiability.condition_number = two.condition_number;
+  d.identifiability.correlation = two.correlation;
+  d.identifiability.force = force;
+  if (force && p.temperature_minimum && p.density_extremum) {
+    d.identifiability.zero_separation = std::abs(p.temperature_minimum->position - p.density_extremum->position);
+    d.identifiability.zero_separation_error =
+        std::hypot(p.temperature_minimum->standard_error, p.density_extremum->standard_error);
+  }
+  return d;
+}
+
+std::vector<TrapFlag> conduction_flags(const ConductionRunData& d, FluxRole role, const IdentifiabilityInputs& id) {
+  std::vector<TrapFlag> flags;
+  flags.push_back(flux_law_flag(d.profiles.flux_laws.akaike_difference, role));
+  for (const TrapFlag& f : identifiability_flags(id, role)) flags.push_back(f);
+  for (const TrapFlag& f : knudsen_flags(d.knudsen)) flags.push_back(f);
+  return flags;
+}
+
+/// GD99 reduced effective conductivity of a no-force Fourier fit, κ* − µ*/(1 + φ∂_φ ln p*).
+double effective_conductivity(double phi, double e) {
+  const analysis::Gd99Reduced g = analysis::gd99_reduced(phi, e);
+  return g.thermal_conductivity - g.diffusive_heat / (1.0 + g.phi_dln_pressure);
+}
+
+}  // namespace
+
+ConductionPoint measure_conduction(const PointPlan& point, const RunLocator& locate) {
+  ConductionPoint c;
+  const double e = point.restitution;
+  if (!point.conduction) return c;
+  // --- no force: Fourier fit q = −r k_eff,GD99(n(x), T(x)) ∇T over the bulk; k* = r k*_eff,GD99(φ̄).
+  //     The GD99 shape carries the local √T (κ0 at the local T) and the local φ, so r is the MD/GD99
+  //     ratio of the profile and k* the reduced conductivity at the bulk-mean φ̄.
+  const std::string plain = locate_or_empty(locate, point.conduction->plain);
+  if (plain.empty()) c.conductivity.note = "conduction run missing";
+  else {
+    try {
+      const ConductionRunData d = analyse_run(plain, false);
+      const auto& p = d.profiles;
+      std::vector<double> x, y, w;
+      for (std::size_t i = 0; i < p.bulk.size(); ++i) {
+        if (!p.bulk[i]) continue;
+        const double keff = effective_conductivity(d.phi_local[i], e) * dilute_conductivity(p.temperature.value[i]);
+        x.push_back(-keff * p.temperature_gradient.value[i]);
+        y.push_back(p.heat_flux.value[i]);
+        const double se = p.heat_flux.standard_error[i];
+        w.push_back(se > 0 ? 1.0 / (se * se) : 1.0);
+      }
+      if (x.size() < 3) throw std::invalid_argument("fewer than 3 bulk strips");
+      Eigen::MatrixXd design(static_cast<Eigen::Index>(x.size()), 1);
+      Eigen::VectorXd obs(design.rows()), weights(design.rows());
+      for (Eigen::Index i = 0; i < design.rows(); ++i) {
+        design(i, 0) = x[static_cast<std::size_t>(i)];
+        obs[i] = y[static_cast<std::size_t>(i)];
+        weights[i] = w[static_cast<std::size_t>(i)];
+      }
+      const analysis::LinearFit fit = analysis::least_squares(design, obs, weights, true);
+      const double ratio = fit.coefficients[0], ratio_se = std::sqrt(fit.covariance(0, 0));
+      const double ref = effective_conductivity(d.bulk_phi, e);
+      c.conductivity.packing_fraction = d.bulk_phi;
+      c.conductivity.reference = ref;
+      c.conductivity.value = ratio * ref;
+      c.conductivity.standard_error = ratio_se * ref;
+      c.conductivity_effective_reference = ref;
+      c.conductivity.flags = conduction_flags(d, FluxRole::conductivity, d.identifiability);
+      c.separable_plain = coefficients_separable(d.identifiability);
+      if (e < 1.0)
+        c.conductivity.note = "no-force Fourier k* is the effective κ* − µ*/(1 + φ∂ln p*); GD99 κ* alone = " +
+                              format(analysis::gd99_reduced(d.bulk_phi, e).thermal_conductivity, 4);
+    } catch (const std::exception& ex) {
+      c.conductivity.note = std::string("analysis failed: ") + ex.what();
+    }
+  }
+  // --- force: µ at ∇T = 0 and k at ∇n = 0, reduced at the local n, T.
+  const std::string forced = locate_or_empty(locate, point.conduction->forced);
+  if (forced.empty()) {
+    c.diffusive_heat.note = c.conductivity_forced.note = "forced conduction run missing";
+  } else {
+    try {
+      const ConductionRunData d = analyse_run(forced, true);
+      const auto& p = d.profiles;
+      const auto& xs = p.number_density.position;
+      auto reduce = [&](const analysis::PointCoefficient& pc, bool mu, Measured& m) {
+        const double n = interpolate(xs, p.number_density.value, pc.position);
+        const double t = interpolate(xs, p.temperature.value, pc.position);
+        const double scale = mu ? n / (t * dilute_conductivity(t)) : 1.0 / dilute_conductivity(t);
+        m.packing_fraction = phi_of(n);
+        m.value = pc.value * scale;
+        m.standard_error = pc.standard_error * scale;
+        const analysis::Gd99Reduced g = analysis::gd99_reduced(m.packing_fraction, e);
+        m.reference = mu ? g.diffusive_heat : g.thermal_conductivity;
+        IdentifiabilityInputs id = d.identifiability;
+        id.point_value = pc.value;
+        id.point_standard_error = pc.standard_error;
+        m.flags = conduction_flags(d, mu ? FluxRole::diffusive_heat : FluxRole::conductivity, id);
+      };
+      if (p.mu_at_zero_temperature_gradient) reduce(*p.mu_at_zero_temperature_gradient, true, c.diffusive_heat);
+      else {
+        c.diffusive_heat.note = "no ∇T = 0 in the bulk (no temperature minimum), so µ cannot be read off";
+        c.diffusive_heat.reference = analysis::gd99_reduced(d.bulk_phi, e).diffusive_heat;
+        c.diffusive_heat.packing_fraction = d.bulk_phi;
+      }
+      if (p.k_at_zero_density_gradient) reduce(*p.k_at_zero_density_gradient, false, c.conductivity_forced);
+      else c.conductivity_forced.note = "no ∇n = 0 in the bulk, so k cannot be read off at a point";
+      c.separable_forced = coefficients_separable(d.identifiability);
+    } catch (const std::exception& ex) {
+      c.diffusive_heat.note = c.conductivity_forced.note = std::string("analysis failed: ") + ex.what();
+    }
+  }
+  c.separation_statement =
+      std::string(c.separable_plain ? "without force k and µ can be separated"
+                                    : "without force k and µ cannot be separated (∇n ∝ ∇T at uniform pressure)") +
+      "; " +
+      (c.separable_forced
+           ? "with the force they can" +
+                 (std::isfinite(c.diffusive_heat.value)
+                      ? ", µ* = " + format(c.diffusive_heat.value, 3) + " ± " + format(c.diffusive_heat.standard_error, 2) +
+                            (c.diffusive_heat.value > 0 ? " (positive" : " (negative") + ", GD99 " +
+                            format(c.diffusive_heat.reference, 3) + ")"
+                      : std::string(", but µ was not measured: ") + c.diffusive_heat.note)
+           : "with the force they still cannot");
+  return c;
+}
+
+}  // namespace grainflow::reproduce

@@ -1,0 +1,75 @@
+#pragma once
+// Measuring the reduced transport coefficients of one state point from its runs, in the
+// Garzó–Dufty 1999 normalisation (physics.md §4.1): η0 = (5/(16σ²))√(mT/π), κ0 = 15η0/(4m),
+// ν0 = nT/η0, ζ* = ζ0/ν0, η* = η/η0, k* = k/κ0, µ* = µ n/(T κ0), p* = p/(nT), a* = γ̇/ν0, each at
+// the temperature (and density) where it is measured; with its standard error and the inputs of
+// its trap report.
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "reproduce/extract_plan.h"
+#include "reproduce/trap_report.h"
+
+namespace grainflow::reproduce {
+
+/// Path of a finished run, or empty if the run is missing (failed or not executed).
+using RunLocator = std::function<std::string(const RunSpec&)>;
+
+/// A measured reduced coefficient with its Garzó–Dufty reference at the state where it was measured.
+struct Measured {
+  double value = NAN, standard_error = NAN;
+  double packing_fraction = NAN;  ///< φ where it was measured (the local bulk φ for conduction)
+  double reference = NAN;         ///< GD99 at that φ and e
+  double lun = NAN;               ///< Lun et al. 1984 where it applies (η*, p*), else NaN
+  std::vector<TrapFlag> flags;
+  std::string note;               ///< e.g. "run missing", "no ∇T = 0 in the bulk"
+  double ratio() const { return value / reference; }
+  double ratio_standard_error() const { return standard_error / std::abs(reference); }
+};
+
+// --- cooling (HCS) -----------------------------------------------------------------------------
+
+/// ζ* from one HCS run: ln T = a + sτ fitted over [τ_a, τ_b]; the collision frequency ω = dτ/dt is
+/// measured from the run (not Enskog) and ζ0 = −s ω, so ζ* = −s ⟨ω η0(T)/(nT)⟩ over the window
+/// (ω/ν0 is independent of T in the HCS).
+struct CoolingRun {
+  double reduced_cooling_rate = NAN;      ///< ζ*
+  double slope = NAN;                     ///< d ln T/dτ
+  double frequency_ratio = NAN;           ///< ⟨ω/ν0⟩ over the window
+  std::optional<double> onset_tau;        ///< Haff onset detected against a fit of the first half of the window
+  std::optional<double> inhomogeneity;    ///< of the snapshot nearest the window end
+};
+CoolingRun measure_cooling_run(const std::string& run_file, double phi, double fit_begin, double fit_end);
+
+/// The same from a series (τ, t, T) — the part of measure_cooling_run that needs no file.
+CoolingRun measure_cooling_series(const std::vector<double>& tau, const std::vector<double>& time,
+                                  const std::vector<double>& temperature, double phi, double fit_begin,
+                                  double fit_end);
+
+Measured measure_cooling(const PointPlan& point, const RunLocator& locate);
+
+// --- shear ---------------------------------------------------------------------------------------
+
+struct ShearPoint {
+  Measured viscosity;        ///< η*
+  Measured pressure;         ///< p*
+  double reduced_shear_rate = NAN, reduced_shear_rate_se = NAN;  ///< a* = γ̇/ν0 (measured T)
+  double reduced_shear_rate_gd99 = NAN;                          ///< GD99-NS steady a* (e < 1)
+};
+ShearPoint measure_shear(const PointPlan& point, const RunLocator& locate);
+
+// --- conduction ------------------------------------------------------------------------------------
+
+struct ConductionPoint {
+  Measured conductivity;             ///< k* (no force, Fourier fit, κ0 at the local T)
+  double conductivity_effective_reference = NAN;  ///< GD99 κ* − µ*/(1 + φ∂ ln p*): what a no-force Fourier fit measures
+  Measured conductivity_forced;      ///< k* at ∇n = 0 (force)
+  Measured diffusive_heat;           ///< µ* at ∇T = 0 (force)
+  bool separable_plain = false, separable_forced = false;
+  std::string separation_statement;  ///< "k and µ cannot be separated …" / "… can be separated; µ* = …"
+};
+ConductionPoint measure_conduction(const PointPlan& point, const RunLocator& locate);
+
+}  // namespace grainflow::reproduce

@@ -1,0 +1,22 @@
+# Whole-workflow tests (label recipe): the README's main job at quick quality with every figure's
+# checks, the same plan through Snakemake, and the run-file layout read by MDAnalysis.
+find_program(GRAINFLOW_SNAKEMAKE snakemake REQUIRED)
+find_program(GRAINFLOW_SYSTEM_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH REQUIRED)
+
+if(TARGET grainflow_reproduce)
+  add_test(NAME "reproduce: every figure at quick quality passes its checks"
+           COMMAND grainflow reproduce all --quality quick --jobs 2 -o ${CMAKE_CURRENT_BINARY_DIR}/figures_quick)
+  set_tests_properties("reproduce: every figure at quick quality passes its checks" PROPERTIES
+                       LABELS recipe TIMEOUT 1200 ENVIRONMENT "DISPLAY=")
+  add_test(NAME "reproduce: Snakemake runs the same plan for fig2"
+           COMMAND ${GRAINFLOW_SNAKEMAKE} -s ${PROJECT_SOURCE_DIR}/reproduce/Snakefile --cores 2
+                   --directory ${CMAKE_CURRENT_BINARY_DIR}
+                   --config quality=quick figures=fig2 out=${CMAKE_CURRENT_BINARY_DIR}/figures_snakemake
+                   grainflow=$<TARGET_FILE:grainflow>)
+  set_tests_properties("reproduce: Snakemake runs the same plan for fig2" PROPERTIES LABELS recipe TIMEOUT 600)
+endif()
+
+add_test(NAME "run file: MDAnalysis's H5MD reader opens a 3D run"
+         COMMAND ${GRAINFLOW_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/mdanalysis_reads_run.py $<TARGET_FILE:grainflow>
+                 ${CMAKE_CURRENT_BINARY_DIR}/mdanalysis_run.h5)
+set_tests_properties("run file: MDAnalysis's H5MD reader opens a 3D run" PROPERTIES LABELS unit TIMEOUT 120)
