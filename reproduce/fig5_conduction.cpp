@@ -46,8 +46,8 @@ FigureResult make(const FigureContext& ctx, const std::vector<RunSpec>& runs) {
     m.text = "q = 0";
     q.markers.push_back(m);
   }
-  t.legend = true;
-  t.legend_position = render::LegendPosition::top_left;
+  n.legend = true;  // the density panel's top right is empty (dilute near the hot wall)
+  n.legend_position = render::LegendPosition::top_right;
   chart.panels = {n, t, q};
   for (auto& f : write_chart(chart, ctx, "fig5", 2100, 750)) result.files.push_back(f);
 

@@ -1,0 +1,329 @@
+#include "reproduce/extract_output.h"
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <set>
+
+#include "analysis/kinetic_theory.h"
+#include "engine/h5_file.h"
+#include "reproduce/figure_output.h"
+#include "reproduce/recipes_common.h"
+
+namespace grainflow::reproduce {
+namespace {
+
+/// Verdict codes of the numeric tables: 0 clean, 1 caution, 2 unreliable, NaN not measured.
+double verdict_code(const Measured& m) {
+  if (!std::isfinite(m.value)) return NAN;
+  NumberReport r;
+  r.flags = m.flags;
+  const Verdict v = r.overall();
+  return v == Verdict::unreliable ? 2.0 : v == Verdict::caution ? 1.0 : 0.0;
+}
+
+struct Entry {
+  std::string name;
+  const Measured* (*get)(const PointResult&);
+};
+const Measured* get_cooling(const PointResult& p) { return p.cooling ? &*p.cooling : nullptr; }
+const Measured* get_eta(const PointResult& p) { return p.shear ? &p.shear->viscosity : nullptr; }
+const Measured* get_pressure(const PointResult& p) { return p.shear ? &p.shear->pressure : nullptr; }
+const Measured* get_k(const PointResult& p) { return p.conduction ? &p.conduction->conductivity : nullptr; }
+const Measured* get_k_forced(const PointResult& p) { return p.conduction ? &p.conduction->conductivity_forced : nullptr; }
+const Measured* get_mu(const PointResult& p) { return p.conduction ? &p.conduction->diffusive_heat : nullptr; }
+const std::vector<Entry>& entries() {
+  static const std::vector<Entry> e = {{"zeta_star", get_cooling}, {"eta_star", get_eta},     {"p_star", get_pressure},
+                                       {"k_star", get_k},          {"k_star_force", get_k_forced}, {"mu_star", get_mu}};
+  return e;
+}
+
+void write_h5_table(hid_t parent, const std::string& name, const Table& t, const std::vector<std::string>& units) {
+  h5::Handle g = h5::create_group(parent, name);
+  for (std::size_t k = 0; k < t.header.size(); ++k)
+    h5::write_double_dataset(g.id(), t.header[k], t.columns[k], {static_cast<hsize_t>(t.columns[k].size())},
+                             k < units.size() ? units[k] : "1");
+  h5::write_string_array_attribute(g.id(), "columns", t.header);
+}
+
+render::Color colour(std::size_t k) { return render::palette[k % render::palette_size]; }
+
+}  // namespace
+
+std::vector<NumberReport> number_reports(const std::vector<PointResult>& points) {
+  std::vector<NumberReport> out;
+  for (const PointResult& p : points)
+    for (const Entry& e : entries()) {
+      const Measured* m = e.get(p);
+      if (!m || !std::isfinite(m->value)) continue;
+      NumberReport r;
+      r.coefficient = e.name;
+      r.packing_fraction = m->packing_fraction;
+      r.restitution = p.restitution;
+      r.value = m->value;
+      r.standard_error = m->standard_error;
+      r.flags = m->flags;
+      out.push_back(r);
+    }
+  return out;
+}
+
+std::vector<NamedFit> fit_closures(const std::vector<PointResult>& points) {
+  std::vector<NamedFit> fits;
+  for (const Entry& e : entries()) {
+    std::vector<ClosureSample> samples;
+    for (const PointResult& p : points) {
+      const Measured* m = e.get(p);
+      if (!m || !std::isfinite(m->value) || !(std::abs(m->reference) > 1e-12)) continue;
+      if (verdict_code(*m) >= 2.0) continue;  // unreliable numbers stay out of the closure
+      samples.push_back({m->packing_fraction, p.restitution, m->ratio(), m->ratio_standard_error()});
+    }
+    fits.push_back({e.name, fit_closure_ratio(samples)});
+  }
+  return fits;
+}
+
+ExtractOutputs write_extract_outputs(const std::vector<PointResult>& points, const ExtractPlan& plan,
+                                     const FigureContext& ctx, double wall_seconds) {
+  ExtractOutputs out;
+  const std::string dir = ctx.output_dir;
+  // --- closure table -------------------------------------------------------------------------------
+  Table t;
+  std::vector<std::string> units;
+  auto col = [&](const std::string& name, std::vector<double> v, const std::string& unit = "1") {
+    t.add(name, std::move(v));
+    units.push_back(unit);
+  };
+  std::vector<double> phi, e;
+  for (const PointResult& p : points) {
+    phi.push_back(p.packing_fraction);
+    e.push_back(p.restitution);
+  }
+  col("phi", phi);
+  col("e", e);
+  for (const Entry& en : entries()) {
+    std::vector<double> v, se, at, ref, lun, verdict;
+    for (const PointResult& p : points) {
+      const Measured* m = en.get(p);
+      const Measured none;
+      const Measured& x = m ? *m : none;
+      v.push_back(x.value);
+      se.push_back(x.standard_error);
+      at.push_back(x.packing_fraction);
+      ref.push_back(x.reference);
+      lun.push_back(x.lun);
+      verdict.push_back(verdict_code(x));
+    }
+    col(en.name, v);
+    col(en.name + "_se", se);
+    col(en.name + "_phi_measured", at);
+    col(en.name + "_gd99", ref);
+    if (en.name == "eta_star") col(en.name + "_lun1984", lun);
+    col(en.name + "_verdict", verdict);
+  }
+  std::vector<double> a, a_se, a_gd, k_kappa;
+  for (const PointResult& p : points) {
+    a.push_back(p.shear ? p.shear->reduced_shear_rate : NAN);
+    a_se.push_back(p.shear ? p.shear->reduced_shear_rate_se : NAN);
+    a_gd.push_back(p.shear ? p.shear->reduced_shear_rate_gd99 : NAN);
+    k_kappa.push_back(p.conduction && std::isfinite(p.conduction->conductivity.packing_fraction)
+                          ? analysis::gd99_reduced(p.conduction->conductivity.packing_fraction, p.restitution)
+                                .thermal_conductivity
+                          : NAN);
+  }
+  col("reduced_shear_rate", a);
+  col("reduced_shear_rate_se", a_se);
+  col("reduced_shear_rate_gd99", a_gd);
+  col("k_star_gd99_kappa_alone", k_kappa);
+  write_csv(t, dir + "/closures.csv");
+  out.files.push_back(dir + "/closures.csv");
+
+  // --- fits ------------------------------------------------------------------------------------------
+  const std::vector<NamedFit> fits = fit_closures(points);
+  {
+    std::ofstream f(dir + "/closure_fits.csv");
+    f << "coefficient,form,c0,c0_se,c_phi,c_phi_se,c_1me,c_1me_se,c_phi_1me,c_phi_1me_se,points,residual_rms,"
+         "reduced_chi_square,note\n";
+    for (const NamedFit& nf : fits) {
+      std::map<std::string, std::pair<double, double>> c;
+      for (std::size_t k = 0; k < nf.fit.terms.size(); ++k)
+        c[nf.fit.terms[k]] = {nf.fit.coefficients[k], nf.fit.standard_errors[k]};
+      f << nf.coefficient << ",\"" << nf.fit.form() << "\"";
+      for (const char* term : {"1", "phi", "1-e", "phi*(1-e)"}) {
+        if (c.count(term)) f << ',' << c[term].first << ',' << c[term].second;
+        else f << ",,";
+      }
+      f << ',' << nf.fit.points << ',' << nf.fit.residual_rms << ',' << nf.fit.reduced_chi_square << ",\""
+        << nf.fit.note << "\"\n";
+      out.summary_lines.push_back(nf.coefficient + "/GD99: " + nf.fit.form() + " over " + std::to_string(nf.fit.points) +
+                                  " points, residual rms " + format(nf.fit.residual_rms, 3) +
+                                  (nf.fit.note.empty() ? "" : " (" + nf.fit.note + ")"));
+    }
+    out.files.push_back(dir + "/closure_fits.csv");
+  }
+
+  // --- trap report -------------------------------------------------------------------------------------
+  const std::vector<NumberReport> reports = number_reports(points);
+  {
+    std::ofstream csv(dir + "/trap_report.csv");
+    csv << "coefficient,phi,e,value,standard_error,trap,test,verdict,diagnostic,threshold,reason\n";
+    std::ofstream md(dir + "/trap_report.md");
+    md << "# Trap report\n\nOne line per extracted number: the worst verdict of its trap tests and why. Traps (Hrenya "
+          "2010): 1 clustering, 2 flux-law form, 3 two coefficients in one law, 4 Knudsen / beyond-NS. Thresholds "
+          "are in trap_report.csv and reproduce/trap_report.h.\n\n";
+    for (const NumberReport& r : reports) {
+      md << "- " << r.sentence() << "\n";
+      for (const TrapFlag& f : r.flags)
+        csv << r.coefficient << ',' << r.packing_fraction << ',' << r.restitution << ',' << r.value << ','
+            << r.standard_error << ',' << f.trap << ",\"" << f.test << "\"," << to_string(f.verdict) << ','
+            << (std::isfinite(f.value) ? format(f.value, 6) : "") << ",\"" << f.threshold << "\",\"" << f.reason
+            << "\"\n";
+    }
+    md << "\n## k and µ\n\n";
+    for (const PointResult& p : points)
+      if (p.conduction)
+        md << "- φ = " << format(p.packing_fraction, 3) << ", e = " << format(p.restitution, 3) << ": "
+           << p.conduction->separation_statement << ".\n";
+    md << "\n## Correlations MD/GD99\n\n";
+    for (const NamedFit& nf : fits)
+      md << "- " << nf.coefficient << ": " << nf.fit.form() << " (" << nf.fit.points << " points, residual rms "
+         << format(nf.fit.residual_rms, 3) << ")" << (nf.fit.note.empty() ? "" : "; " + nf.fit.note) << "\n";
+    out.files.push_back(dir + "/trap_report.csv");
+    out.files.push_back(dir + "/trap_report.md");
+  }
+
+  // --- HDF5 ---------------------------------------------------------------------------------------------
+  {
+    const std::string path = dir + "/closures.h5";
+    std::filesystem::remove(path);
+    h5::Handle file = h5::create_file(path);
+    h5::Handle root = h5::create_group(file.id(), "/closures");
+    h5::write_string_attribute(root.id(), "normalisation",
+                               "Garzó–Dufty 1999: η0 = (5/16σ²)√(mT/π), κ0 = 15η0/4m, ν0 = nT/η0; ζ* = ζ0/ν0, η* = η/η0, "
+                               "k* = k/κ0, µ* = µn/(Tκ0), p* = p/(nT), a* = γ̇/ν0; verdict 0 clean 1 caution 2 unreliable");
+    h5::write_string_attribute(root.id(), "quality", to_string(plan.request.quality));
+    h5::write_string_attribute(root.id(), "grainflow_version", GRAINFLOW_VERSION);
+    write_h5_table(root.id(), "table", t, units);
+    h5::Handle fg = h5::create_group(root.id(), "fits");
+    for (const NamedFit& nf : fits) {
+      h5::Handle g = h5::create_group(fg.id(), nf.coefficient);
+      h5::write_string_attribute(g.id(), "form", nf.fit.form());
+      h5::write_string_attribute(g.id(), "note", nf.fit.note);
+      h5::write_string_array_attribute(g.id(), "terms", nf.fit.terms);
+      h5::write_double_dataset(g.id(), "coefficients", nf.fit.coefficients, {nf.fit.coefficients.size()}, "1");
+      h5::write_double_dataset(g.id(), "standard_errors", nf.fit.standard_errors, {nf.fit.standard_errors.size()}, "1");
+      h5::write_double_attribute(g.id(), "residual_rms", nf.fit.residual_rms);
+    }
+    std::vector<std::string> sentences;
+    for (const NumberReport& r : reports) sentences.push_back(r.sentence());
+    h5::Handle tg = h5::create_group(root.id(), "trap_report");
+    if (!sentences.empty()) h5::write_string_array_attribute(tg.id(), "sentences", sentences);
+    out.files.push_back(path);
+  }
+
+  // --- figure -----------------------------------------------------------------------------------------------
+  std::set<double> es;
+  for (const PointResult& p : points) es.insert(p.restitution);
+  struct PanelDef {
+    std::string title, ylabel;
+    const Measured* (*get)(const PointResult&);
+    int reference;  // 0 ζ*, 1 η*, 2 k*_eff, 3 µ*
+  };
+  const std::vector<PanelDef> defs = {{"cooling rate (HCS)", "ζ* = ζ0/ν0", get_cooling, 0},
+                                      {"shear viscosity (steady SSF)", "η* = η/η0", get_eta, 1},
+                                      {"conductivity (no force, Fourier)", "k* = k/κ0", get_k, 2},
+                                      {"diffusive heat coefficient (force, ∇T = 0)", "µ* = µn/(Tκ0)", get_mu, 3}};
+  render::ChartSpec chart;
+  chart.columns = 2;
+  chart.rows = 2;
+  Table fig;
+  std::vector<double> fphi, fe, fcoef, fv, fse, fref, fverdict;
+  for (const PanelDef& def : defs) {
+    render::Panel panel;
+    panel.title = def.title;
+    panel.x = {"solid fraction φ", render::AxisScale::linear, 0.0, 0.45};
+    panel.y = {def.ylabel, render::AxisScale::linear, std::nullopt, std::nullopt};
+    std::size_t ci = 0;
+    bool any = false;
+    for (double ev : es) {
+      std::vector<double> grid, gd, lun;
+      for (double x = 0.02; x <= 0.4501; x += 0.01) {
+        grid.push_back(x);
+        const analysis::Gd99Reduced g = analysis::gd99_reduced(x, ev);
+        gd.push_back(def.reference == 0   ? g.cooling_rate
+                     : def.reference == 1 ? g.shear_viscosity
+                     : def.reference == 2 ? g.thermal_conductivity - g.diffusive_heat / (1.0 + g.phi_dln_pressure)
+                                          : g.diffusive_heat);
+        lun.push_back(96.0 * analysis::lun_functions(x, ev).shear_stress / (5.0 * std::sqrt(M_PI)));
+      }
+      if (!(def.reference == 0 && ev >= 1.0)) {
+        auto line = line_series("GD99 e = " + format(ev, 3), grid, gd, colour(ci));
+        line.line_style = render::LineStyle::dashed;
+        panel.series.push_back(line);
+        if (def.reference == 1) {
+          auto l = line_series(ci == 0 ? "Lun 1984" : "", grid, lun, colour(ci));
+          l.line_style = render::LineStyle::dotted;
+          panel.series.push_back(l);
+        }
+      }
+      for (int code = 0; code <= 2; ++code) {
+        std::vector<double> x, y, err;
+        for (const PointResult& p : points) {
+          if (p.restitution != ev) continue;
+          const Measured* m = def.get(p);
+          if (!m || !std::isfinite(m->value) || verdict_code(*m) != code) continue;
+          x.push_back(m->packing_fraction);
+          y.push_back(m->value);
+          err.push_back(m->standard_error);
+        }
+        if (x.empty()) continue;
+        any = true;
+        const std::string label = "MD e = " + format(ev, 3) + (code == 0 ? "" : code == 1 ? " (caution)" : " (unreliable)");
+        panel.series.push_back(marker_series(label, x, y, err, colour(ci),
+                                             code == 0   ? render::MarkerStyle::circle
+                                             : code == 1 ? render::MarkerStyle::square
+                                                         : render::MarkerStyle::cross));
+      }
+      ++ci;
+    }
+    for (const PointResult& p : points) {
+      const Measured* m = def.get(p);
+      if (!m || !std::isfinite(m->value)) continue;
+      fphi.push_back(m->packing_fraction);
+      fe.push_back(p.restitution);
+      fcoef.push_back(def.reference);
+      fv.push_back(m->value);
+      fse.push_back(m->standard_error);
+      fref.push_back(m->reference);
+      fverdict.push_back(verdict_code(*m));
+    }
+    panel.legend_position = render::LegendPosition::top_left;
+    if (!any) panel.title += " — not measured";
+    chart.panels.push_back(panel);
+  }
+  fig.add("coefficient_0zeta_1eta_2k_3mu", fcoef);
+  fig.add("phi_measured", fphi);
+  fig.add("e", fe);
+  fig.add("md_value", fv);
+  fig.add("md_se", fse);
+  fig.add("gd99", fref);
+  fig.add("verdict_0clean_1caution_2unreliable", fverdict);
+  write_csv(fig, dir + "/closures_figure.csv");
+  out.files.push_back(dir + "/closures_figure.csv");
+  FigureResult result;
+  try {
+    for (const auto& f : write_chart(chart, ctx, "closures", 1800, 1400)) out.files.push_back(f);
+  } catch (const std::exception& ex) {
+    result.notes.push_back(std::string("figure not rendered: ") + ex.what());
+    out.summary_lines.push_back(std::string("figure not rendered: ") + ex.what());
+  }
+  for (const NumberReport& r : reports) result.notes.push_back(r.sentence());
+  for (const NamedFit& nf : fits) result.notes.push_back(nf.coefficient + "/GD99 " + nf.fit.form());
+  write_provenance(dir + "/closures.provenance.json", "extract", plan.request.quality, unique_runs(plan.runs()), result,
+                   wall_seconds);
+  out.files.push_back(dir + "/closures.provenance.json");
+  return out;
+}
+
+}  // namespace grainflow::reproduce
