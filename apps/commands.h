@@ -17,6 +17,7 @@ int command_analyze(const std::vector<std::string>& args);
 int command_onset(const std::vector<std::string>& args);
 int command_render(const std::vector<std::string>& args);
 int command_reproduce(const std::vector<std::string>& args);
+int command_extract(const std::vector<std::string>& args);
 
 /// Prints "grainflow: <message>" on stderr.
 void report_error(const std::string& message);

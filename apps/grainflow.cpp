@@ -22,6 +22,7 @@ const std::map<std::string, Subcommand>& subcommands() {
       {"render", {grainflow::cli::command_render, "render particle snapshots of a run file (PNG, VTK XML)"}},
 #ifdef GRAINFLOW_HAVE_REPRODUCE
       {"reproduce", {grainflow::cli::command_reproduce, "regenerate the seed paper's figures (fig1 … fig7, all)"}},
+      {"extract", {grainflow::cli::command_extract, "closures ζ*, η*, k*, µ* over (φ, e) with a trap report"}},
 #endif
   };
   return table;

@@ -226,7 +226,10 @@ std::string RunConfig::to_ini() const {
 RunConfig parse_config_text(const std::string& ini_text, const std::vector<std::string>& overrides) {
   const po::options_description desc = make_description();
   po::variables_map vm;
-  for (const std::string& o : overrides) {
+  // Boost stores the first value of a key and ignores later ones, so the overrides go in last to
+  // first: of two --set for one key, the later wins, as on any command line.
+  for (auto it = overrides.rbegin(); it != overrides.rend(); ++it) {
+    const std::string& o = *it;
     const auto eq = o.find('=');
     if (eq == std::string::npos || eq == 0)
       throw ConfigError("--set '" + o + "' is not of the form section.key=value");

@@ -10,7 +10,11 @@ endif()
 # Figure reproduction: one recipe per figure of the seed paper, a plan executor with a run cache,
 # and the figure outputs (PNG, SVG, PDF, CSV, provenance).
 add_library(grainflow_reproduce STATIC
+  closure_fit.cpp
   conduction_figures.cpp
+  extract_coefficients.cpp
+  extract_output.cpp
+  extract_plan.cpp
   fig1_hcs_snapshots.cpp
   fig2_haff.cpp
   fig3_shear_snapshot.cpp
@@ -22,6 +26,7 @@ add_library(grainflow_reproduce STATIC
   plan_executor.cpp
   recipes_common.cpp
   snapshot_helpers.cpp
+  trap_report.cpp
 )
 target_link_libraries(grainflow_reproduce PUBLIC grainflow_run_data grainflow_render)
 find_package(Threads REQUIRED)

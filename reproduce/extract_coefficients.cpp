@@ -10,6 +10,7 @@
 #include "analysis/statistics.h"
 #include "engine/run_file_reader.h"
 #include "engine/run_file_schema.h"
+#include "reproduce/recipes_common.h"
 #include "reproduce/run_data.h"
 #include "reproduce/snapshot_helpers.h"
 

@@ -4,6 +4,7 @@
 // ν0 = nT/η0, ζ* = ζ0/ν0, η* = η/η0, k* = k/κ0, µ* = µ n/(T κ0), p* = p/(nT), a* = γ̇/ν0, each at
 // the temperature (and density) where it is measured; with its standard error and the inputs of
 // its trap report.
+#include <cmath>
 #include <functional>
 #include <optional>
 #include <string>

@@ -9,6 +9,7 @@
 #include "analysis/kinetic_theory.h"
 #include "engine/h5_file.h"
 #include "reproduce/figure_output.h"
+#include "reproduce/plan_executor.h"
 #include "reproduce/recipes_common.h"
 
 namespace grainflow::reproduce {

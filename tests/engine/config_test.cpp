@@ -52,3 +52,8 @@ TEST_CASE("unknown keys, malformed overrides and missing files are errors", "[un
   CHECK_THROWS_WITH(parse_config_text("", {"particles=5"}), Catch::Contains("section.key"));
   CHECK_THROWS_WITH(load_config("/nonexistent/config.ini", {}), Catch::Contains("cannot read configuration file"));
 }
+
+TEST_CASE("of two --set for the same key the later wins", "[unit][config]") {
+  const RunConfig c = parse_config_text("[system]\nseed = 5\n", {"system.seed=1", "system.seed=2"});
+  CHECK(c.seed == 2);
+}

@@ -7,6 +7,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cstdio>
 #include <filesystem>
 #include <map>
 #include <stdexcept>
@@ -27,7 +28,23 @@ inline std::filesystem::path scratch(const std::string& name) {
   return dir;
 }
 
-/// Starts `grainflow args...` with stdout and stderr sent to /dev/null; returns its pid.
+/// Where children's stderr goes (appended); /dev/null when empty.
+inline std::string& child_log() {
+  static std::string path;
+  return path;
+}
+
+inline std::string read_text(const std::filesystem::path& path) {
+  std::FILE* f = std::fopen(path.c_str(), "rb");
+  if (!f) return "";
+  std::string text;
+  char buffer[4096];
+  for (std::size_t got; (got = std::fread(buffer, 1, sizeof buffer, f)) > 0;) text.append(buffer, got);
+  std::fclose(f);
+  return text;
+}
+
+/// Starts `grainflow args...` with stdout sent to /dev/null and stderr to child_log(); returns its pid.
 inline pid_t spawn(const std::vector<std::string>& args) {
   const pid_t pid = ::fork();
   if (pid < 0) throw std::runtime_error("fork failed");
@@ -37,10 +54,8 @@ inline pid_t spawn(const std::vector<std::string>& args) {
     argv.push_back(const_cast<char*>(binary.c_str()));
     for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
     argv.push_back(nullptr);
-    if (FILE* null = std::fopen("/dev/null", "w")) {
-      ::dup2(fileno(null), 1);
-      ::dup2(fileno(null), 2);
-    }
+    if (FILE* null = std::fopen("/dev/null", "w")) ::dup2(fileno(null), 1);
+    if (FILE* log = std::fopen(child_log().empty() ? "/dev/null" : child_log().c_str(), "a")) ::dup2(fileno(log), 2);
     ::execv(binary.c_str(), argv.data());
     ::_exit(127);
   }

@@ -20,3 +20,8 @@ add_test(NAME "run file: MDAnalysis's H5MD reader opens a 3D run"
          COMMAND ${GRAINFLOW_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/mdanalysis_reads_run.py $<TARGET_FILE:grainflow>
                  ${CMAKE_CURRENT_BINARY_DIR}/mdanalysis_run.h5)
 set_tests_properties("run file: MDAnalysis's H5MD reader opens a 3D run" PROPERTIES LABELS unit TIMEOUT 120)
+
+if(TARGET grainflow_reproduce)
+  grainflow_add_tests(grainflow_workflow_tests unit plan_test.cpp)
+  target_link_libraries(grainflow_workflow_tests PRIVATE grainflow_reproduce)
+endif()

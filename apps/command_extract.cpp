@@ -1,0 +1,198 @@
+// grainflow extract {cooling,viscosity,conductivity,all} --packing-fraction LIST --restitution LIST
+//                   [--dimension 3] [--quality quick|paper] [--jobs N] [-o DIR] [--plan] [--no-run]
+#include <boost/program_options.hpp>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <sstream>
+
+#include "apps/commands.h"
+#include "reproduce/extract_output.h"
+#include "reproduce/extract_plan.h"
+#include "reproduce/plan_executor.h"
+#include "reproduce/recipes_common.h"
+
+namespace po = boost::program_options;
+
+namespace grainflow::cli {
+namespace {
+
+std::vector<double> parse_list(const std::string& text, const std::string& option) {
+  std::vector<double> out;
+  std::stringstream in(text);
+  std::string item;
+  while (std::getline(in, item, ',')) {
+    std::size_t used = 0;
+    double v = 0.0;
+    try {
+      v = std::stod(item, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (used == 0 || used != item.size())
+      throw std::invalid_argument("--" + option + " = '" + text + "': '" + item + "' is not a number");
+    out.push_back(v);
+  }
+  if (out.empty()) throw std::invalid_argument("--" + option + " is empty");
+  return out;
+}
+
+}  // namespace
+
+int command_extract(const std::vector<std::string>& args) {
+  using namespace grainflow::reproduce;
+  po::options_description opts(
+      "grainflow extract {cooling|viscosity|conductivity|all} [options]\n\n"
+      "Derives continuum closures from MD over a grid of solid fraction φ and restitution e (3D):\n"
+      "  cooling       ζ* = ζ0/ν0 from homogeneous cooling in a box below the vortex critical size\n"
+      "                (ln T vs τ over an early window; ω = dτ/dt measured from the run)\n"
+      "  viscosity     η* = −P_xy/(γ̇ η0) and p* = p/(nT) from steady simple shear, with a* = γ̇/ν0\n"
+      "  conductivity  k* (Fourier fit over the bulk, no force) and µ* (at ∇T = 0, with a force)\n"
+      "in the Garzó–Dufty 1999 normalisation (η0, κ0, ν0 at the measured T), with standard errors\n"
+      "(seeds and block averages). Runs are cached in DIR/runs exactly like `grainflow reproduce`.\n\n"
+      "Writes into DIR: closures.csv and closures.h5 (one row per (φ, e): value, _se, _phi_measured,\n"
+      "_gd99, _verdict per coefficient; verdict 0 clean, 1 caution, 2 unreliable), closure_fits.csv\n"
+      "(MD/GD99 = c0 + c1 φ + c2 (1−e) + c3 φ(1−e), weighted least squares, residual; reduced when the\n"
+      "grid is too small), trap_report.md and trap_report.csv (the four traps of Hrenya 2010 per number:\n"
+      "clustering, flux-law form, two coefficients in one law, Knudsen; each test's threshold is in the\n"
+      "CSV), and the figure closures.{png,svg,pdf} with closures_figure.csv and provenance.\n"
+      "Exit code 0 if the extraction ran (verdicts do not change it).\n\noptions");
+  opts.add_options()("help,h", "this help")(
+      "packing-fraction,p", po::value<std::string>()->default_value("0.1,0.2,0.3"), "comma-separated φ list, 0 < φ ≤ 0.5")(
+      "restitution,e", po::value<std::string>()->default_value("0.8,0.9,1"), "comma-separated e list, 0 < e ≤ 1")(
+      "dimension", po::value<int>()->default_value(3), "3 (2D: not supported, the GD99 reference is 3D)")(
+      "quality", po::value<std::string>()->default_value("quick"),
+      "quick (3×3 grid in minutes on 2 cores) or paper (converged statistics, hours)")(
+      "jobs,j", po::value<int>()->default_value(2), "simulations run at once (one per core)")(
+      "output,o", po::value<std::string>()->default_value("closures"), "output directory")(
+      "cache", po::value<std::string>(), "run cache directory (default: OUTPUT/runs)")(
+      "plan", "print the plan (one JSON object per run) and exit")(
+      "no-run", "use cached runs only (missing runs are reported and their numbers left empty)")(
+      "gl", po::value<std::string>()->default_value("osmesa"), "off-screen GL backend: osmesa or egl");
+  po::options_description hidden;
+  hidden.add_options()("what", po::value<std::vector<std::string>>(), "what");
+  po::options_description all;
+  all.add(opts).add(hidden);
+  po::positional_options_description positional;
+  positional.add("what", -1);
+  po::variables_map vm;
+  try {
+    po::store(po::command_line_parser(args).options(all).positional(positional).run(), vm);
+    po::notify(vm);
+  } catch (const po::error& e) {
+    report_error(std::string("extract: ") + e.what());
+    return exit_bad_input;
+  }
+  if (vm.count("help")) {
+    std::cout << opts << "\n";
+    return exit_ok;
+  }
+  ExtractRequest request;
+  request.cooling = request.viscosity = request.conductivity = false;
+  const std::vector<std::string> what =
+      vm.count("what") ? vm["what"].as<std::vector<std::string>>() : std::vector<std::string>{"all"};
+  for (const std::string& w : what) {
+    if (w == "all") request.cooling = request.viscosity = request.conductivity = true;
+    else if (w == "cooling") request.cooling = true;
+    else if (w == "viscosity") request.viscosity = true;
+    else if (w == "conductivity") request.conductivity = true;
+    else {
+      report_error("extract: unknown coefficient '" + w + "': expected cooling, viscosity, conductivity or all");
+      return exit_bad_input;
+    }
+  }
+  const std::string quality_name = vm["quality"].as<std::string>();
+  if (quality_name != "quick" && quality_name != "paper") {
+    report_error("extract: --quality = '" + quality_name + "' is not allowed: expected quick or paper");
+    return exit_bad_input;
+  }
+  request.quality = quality_name == "quick" ? Quality::quick : Quality::paper;
+  const int jobs = vm["jobs"].as<int>();
+  if (jobs < 1 || jobs > 256) {
+    report_error("extract: --jobs = " + std::to_string(jobs) + " is not allowed: expected 1 … 256");
+    return exit_bad_input;
+  }
+  request.dimension = vm["dimension"].as<int>();
+  ExtractPlan plan;
+  try {
+    request.packing_fractions = parse_list(vm["packing-fraction"].as<std::string>(), "packing-fraction");
+    request.restitutions = parse_list(vm["restitution"].as<std::string>(), "restitution");
+    plan = plan_extraction(request);
+  } catch (const std::exception& e) {
+    report_error(std::string("extract: ") + e.what());
+    return exit_bad_input;
+  }
+  const std::vector<RunSpec> runs = plan.runs();
+  if (vm.count("plan")) {
+    std::cout << plan_json(runs);
+    return exit_ok;
+  }
+  const std::string out = vm["output"].as<std::string>();
+  const std::string cache = vm.count("cache") ? vm["cache"].as<std::string>() : out + "/runs";
+  FigureContext ctx;
+  ctx.quality = request.quality;
+  ctx.output_dir = out;
+  try {
+    ctx.backend = render::parse_gl_backend(vm["gl"].as<std::string>());
+    std::filesystem::create_directories(out);
+  } catch (const std::exception& e) {
+    report_error(std::string("extract: ") + e.what());
+    return exit_bad_input;
+  }
+  const auto start = std::chrono::steady_clock::now();
+  PlanResult executed;
+  if (!vm.count("no-run")) {
+    try {
+      executed = execute_plan(runs, cache, jobs, true);
+    } catch (const std::exception& e) {
+      // Failed runs (e.g. inelastic collapse) leave their numbers empty; the rest is still extracted.
+      std::fprintf(stderr, "grainflow: extract: %s\n(continuing with the runs that completed)\n", e.what());
+    }
+  }
+  std::size_t missing = 0;
+  for (const RunSpec& r : unique_runs(runs))
+    if (!run_is_complete(cache + "/" + r.id() + ".h5")) ++missing;
+  const RunLocator locate = [&](const RunSpec& r) -> std::string {
+    const std::string path = cache + "/" + r.id() + ".h5";
+    return run_is_complete(path) ? path : std::string();
+  };
+  std::vector<PointResult> results;
+  for (const PointPlan& p : plan.points) {
+    PointResult r;
+    r.packing_fraction = p.packing_fraction;
+    r.restitution = p.restitution;
+    if (p.cooling) r.cooling = measure_cooling(p, locate);
+    if (p.shear) r.shear = measure_shear(p, locate);
+    if (p.conduction) r.conduction = measure_conduction(p, locate);
+    results.push_back(r);
+  }
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  ExtractOutputs written;
+  try {
+    written = write_extract_outputs(results, plan, ctx, seconds);
+  } catch (const std::exception& e) {
+    report_error(std::string("extract: writing the outputs failed: ") + e.what());
+    return exit_failure;
+  }
+  std::printf("closures (GD99 normalisation), MD against Garzó–Dufty 1999:\n");
+  std::printf("  %-13s %5s %5s %6s %10s %9s %9s %8s  %s\n", "coefficient", "phi", "e", "phi_m", "MD", "s.e.", "GD99",
+              "MD/GD99", "verdict");
+  for (const NumberReport& r : number_reports(results)) {
+    const PointResult* pr = nullptr;
+    for (const PointResult& p : results)
+      if (p.restitution == r.restitution) pr = &p;
+    (void)pr;
+    std::printf("  %s\n", r.sentence().c_str());
+  }
+  for (const std::string& l : written.summary_lines) std::printf("  fit %s\n", l.c_str());
+  for (const PointResult& p : results)
+    if (p.conduction)
+      std::printf("  φ = %s, e = %s: %s\n", format(p.packing_fraction, 3).c_str(), format(p.restitution, 3).c_str(),
+                  p.conduction->separation_statement.c_str());
+  std::printf("%zu files in %s (%zu runs executed, %zu cached, %zu missing; %.0f s)\n", written.files.size(), out.c_str(),
+              executed.executed, executed.cached, missing, seconds);
+  return exit_ok;
+}
+
+}  // namespace grainflow::cli

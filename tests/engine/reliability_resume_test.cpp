@@ -1,0 +1,185 @@
+// Crash safety and exact resume: `grainflow run` is killed with SIGKILL at random moments (after
+// its first checkpoint), resumed with `grainflow run --resume`, possibly killed again, and the
+// final run file must equal an uninterrupted run's dataset for dataset, byte for byte (positions,
+// velocities, every observable and its clock). Also: the same configuration and seed give
+// byte-identical datasets, with and without the event-order assertion mode.
+#include <catch2/catch.hpp>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <random>
+#include <thread>
+
+#include "engine/checkpoint.h"
+#include "engine/run_driver.h"
+#include "engine/run_file_reader.h"
+#include "engine/run_file_schema.h"
+#include "tests/engine/reliability_support.h"
+
+using namespace grainflow;
+using namespace grainflow::reliability;
+namespace fs = std::filesystem;
+
+namespace {
+
+std::vector<std::string> run_args(const std::vector<std::string>& sets, const fs::path& out) {
+  std::vector<std::string> args{"run", "--quiet", "-o", out.string()};
+  for (const auto& s : sets) {
+    args.push_back("--set");
+    args.push_back(s);
+  }
+  return args;
+}
+
+/// Runs `sets` uninterrupted and again with `kills` SIGKILLs at random moments, each followed by
+/// --resume; returns the number of kills that hit a running process.
+int kill_and_compare(const std::string& name, const std::vector<std::string>& sets, int kills, double max_delay_ms) {
+  const fs::path dir = scratch(name);
+  const fs::path reference = dir / "reference.h5", killed = dir / "killed.h5";
+  child_log() = (dir / "stderr.txt").string();
+  REQUIRE(run_to_end(run_args(sets, reference)) == 0);
+  REQUIRE_FALSE(fs::exists(checkpoint_path(reference.string())));  // removed when the run completes
+
+  std::random_device device;
+  const unsigned seed = device();
+  INFO("kill moments from seed " << seed);
+  std::mt19937 random(seed);
+  std::uniform_real_distribution<double> delay(0.0, max_delay_ms);
+  int hits = 0;
+  pid_t pid = spawn(run_args(sets, killed));
+  REQUIRE(wait_for_file(pid, checkpoint_path(killed.string())));
+  for (int k = 0; k < kills; ++k) {
+    const double ms = delay(random);
+    std::this_thread::sleep_for(std::chrono::microseconds(static_cast<long>(ms * 1000)));
+    ::kill(pid, SIGKILL);
+    const int rc = wait_for(pid);
+    if (rc == -SIGKILL) ++hits;
+    else {
+      INFO(read_text(child_log()));
+      REQUIRE(rc == 0);  // finished before the kill
+    }
+    UNSCOPED_INFO("kill " << k << " after " << ms << " ms: " << (rc == -SIGKILL ? "killed" : "had finished"));
+    if (rc != -SIGKILL) break;
+    // the run file stays readable after a kill, with the rows of every completed sample
+    RunFileReader partial(killed.string());
+    CHECK(partial.parameter("status") == "running");
+    CHECK(partial.observable(run_file::observable::temperature).rows() > 0);
+    pid = spawn({"run", "--quiet", "--resume", killed.string()});
+  }
+  if (hits == kills) {
+    const int rc = wait_for(pid);
+    INFO(read_text(child_log()));
+    REQUIRE(rc == 0);
+  }
+  CHECK(RunFileReader(killed.string()).parameter("status") == "complete");
+  CHECK(differing_datasets(reference.string(), killed.string()).empty());
+  const auto frames = RunFileReader(killed.string()).frame_count();
+  CHECK(frames == RunFileReader(reference.string()).frame_count());
+  fs::remove_all(dir);
+  return hits;
+}
+
+}  // namespace
+
+TEST_CASE("HCS killed with SIGKILL at random moments resumes bit-identically", "[physics][reliability]") {
+  // N = 500, e = 0.95 (no collapse in τ = 1000), a checkpoint every 20 collisions per particle:
+  // the run lasts about 0.7 s, the kills fall anywhere in it (several may hit one trajectory).
+  const std::vector<std::string> sets{"system.particles=500", "system.restitution=0.95",
+                                      "run.collisions_per_particle=1000", "run.checkpoint_interval=20",
+                                      "output.snapshot_interval=50", "system.seed=11"};
+  int hits = 0;
+  for (int trial = 0; trial < 3; ++trial) hits += kill_and_compare("hcs" + std::to_string(trial), sets, 3, 250.0);
+  CHECK(hits >= 3);  // at least one kill per trial hit a running process
+}
+
+TEST_CASE("shear (Lees–Edwards offset) and conduction (wall RNG) resume bit-identically", "[physics][reliability]") {
+  kill_and_compare("shear",
+                   {"system.geometry=shear", "system.particles=300", "system.restitution=0.9",
+                    "run.collisions_per_particle=600", "run.checkpoint_interval=25", "output.snapshot_interval=100"},
+                   2, 150.0);
+  kill_and_compare("conduction",
+                   {"system.geometry=conduction", "system.particles=300", "system.packing_fraction=0.1",
+                    "run.collisions_per_particle=600", "run.checkpoint_interval=25", "output.snapshot_interval=100"},
+                   2, 150.0);
+}
+
+TEST_CASE("a checkpoint is rounded up to the next sample and wall-clock checkpoints keep the run deterministic",
+          "[physics][reliability]") {
+  const fs::path dir = scratch("wall");
+  // checkpoint_interval 2.5 with samples every 2: checkpoints fall on samples (τ = 4, 6, 8, ...)
+  const std::vector<std::string> base{"system.particles=200", "run.collisions_per_particle=60",
+                                      "output.sample_interval=2", "system.seed=5"};
+  auto with = [&](std::vector<std::string> extra) {
+    extra.insert(extra.begin(), base.begin(), base.end());
+    return extra;
+  };
+  REQUIRE(run_to_end(run_args(with({"run.checkpoint_interval=2.5"}), dir / "a.h5")) == 0);
+  // wall-clock checkpoints rebuild at every sample: two runs whose checkpoints fall at different
+  // samples (every sample vs none within the run) give the same datasets
+  REQUIRE(run_to_end(run_args(with({"run.checkpoint_wall_seconds=1e-9"}), dir / "b.h5")) == 0);
+  REQUIRE(run_to_end(run_args(with({"run.checkpoint_wall_seconds=1e9"}), dir / "c.h5")) == 0);
+  CHECK(differing_datasets((dir / "b.h5").string(), (dir / "c.h5").string()).empty());
+  fs::remove_all(dir);
+}
+
+TEST_CASE("same configuration and seed give byte-identical datasets, event-order checking on or off",
+          "[unit][reliability]") {
+  const fs::path dir = scratch("determinism");
+  for (const std::string geometry : {"hcs", "shear", "conduction"}) {
+    INFO(geometry);
+    auto config = [&](bool check) {
+      return parse_config_text("", {"system.geometry=" + geometry, "system.particles=150",
+                                    "system.packing_fraction=0.2", "run.collisions_per_particle=40",
+                                    "output.snapshot_interval=20", std::string("run.check_event_order=") +
+                                                                         (check ? "true" : "false")});
+    };
+    RunOptions opt;
+    opt.progress = false;
+    opt.output = (dir / (geometry + "1.h5")).string();
+    execute_run(config(false), opt);
+    opt.output = (dir / (geometry + "2.h5")).string();
+    execute_run(config(false), opt);
+    opt.output = (dir / (geometry + "3.h5")).string();
+    execute_run(config(true), opt);
+    CHECK(differing_datasets((dir / (geometry + "1.h5")).string(), (dir / (geometry + "2.h5")).string()).empty());
+    // the configuration dataset records the key; everything else must match
+    auto diff = differing_datasets((dir / (geometry + "1.h5")).string(), (dir / (geometry + "3.h5")).string());
+    CHECK(diff == std::vector<std::string>{"/parameters/config"});
+  }
+  fs::remove_all(dir);
+}
+
+TEST_CASE("resume refuses what it cannot continue, with a clear error", "[physics][reliability]") {
+  const fs::path dir = scratch("refuse");
+  const fs::path run = dir / "r.h5";
+  RunOptions opt;
+  opt.progress = false;
+  opt.resume = run.string();
+  CHECK_THROWS_WITH(resume_run(opt), Catch::Contains("does not exist"));
+  const std::vector<std::string> sets{"system.particles=100", "run.collisions_per_particle=20",
+                                      "run.checkpoint_interval=5"};
+  REQUIRE(run_to_end(run_args(sets, run)) == 0);
+  CHECK_THROWS_WITH(resume_run(opt), Catch::Contains("the run has finished"));
+
+  // a checkpoint of another run of the same path is refused (run_id)
+  const fs::path other = dir / "o.h5";
+  pid_t pid = spawn(run_args({"system.particles=300", "run.collisions_per_particle=100000",
+                              "run.checkpoint_interval=5"}, other));
+  REQUIRE(wait_for_file(pid, checkpoint_path(other.string())));
+  ::kill(pid, SIGKILL);
+  wait_for(pid);
+  fs::copy_file(checkpoint_path(other.string()), checkpoint_path(run.string()));
+  CHECK_THROWS_WITH(resume_run(opt), Catch::Contains("belongs to another run"));
+
+  // a damaged checkpoint
+  {
+    std::ofstream(checkpoint_path(run.string()), std::ios::binary | std::ios::trunc) << "not hdf5";
+  }
+  CHECK_THROWS_AS(resume_run(opt), CheckpointError);
+  const auto size = fs::file_size(checkpoint_path(other.string()));
+  fs::copy_file(checkpoint_path(other.string()), checkpoint_path(run.string()), fs::copy_options::overwrite_existing);
+  fs::resize_file(checkpoint_path(run.string()), size / 2);
+  CHECK_THROWS_AS(read_checkpoint(checkpoint_path(run.string())), CheckpointError);
+  fs::remove_all(dir);
+}
