@@ -48,7 +48,7 @@ Handle open_file_read(const std::string& path) {
 Handle open_file_write(const std::string& path) {
   QuietErrors quiet;
   if (H5Fis_hdf5(path.c_str()) <= 0) throw Error("'" + path + "' is not a readable HDF5 file");
-  return Handle(H5Fopen(path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT), H5Fclose, "open '" + path + "' for writing");
+  return Handle(H5Fopen(path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT), H5Fclose, "open '" + path + "' for writing (is it open in another program? HDF5 locks open files)");
 }
 
 Handle create_group(hid_t parent, const std::string& path) {

@@ -112,6 +112,14 @@ ExtractPlan plan_extraction(const ExtractRequest& request) {
         cd.forced = conduction_run("extract", cd.particles, phi, e, cd.force, 1, s.conduction_length, 10.0, d);
         p.conduction = cd;
       }
+      const std::string where = "φ=" + format(phi, 3) + " e=" + format(e, 3) + " ";
+      if (p.cooling)
+        for (auto* list : {&p.cooling->runs, &p.cooling->second_runs})
+          for (RunSpec& r : *list) r.label = where + "HCS " + r.label;
+      if (p.shear)
+        for (RunSpec& r : p.shear->runs) r.label = where + "shear " + r.label;
+      if (p.conduction)
+        for (RunSpec* r : {&p.conduction->plain, &p.conduction->forced}) r->label = where + "conduction " + r->label;
       plan.points.push_back(p);
     }
   return plan;

@@ -62,16 +62,25 @@ PlanResult execute_plan(const std::vector<RunSpec>& plan, const std::string& cac
     if (run_is_complete(path)) ++result.cached;
     else todo.push_back(&r);
   }
+  // Work of a run ∝ its collisions (N τ / 2): the ETA weighs runs by it, not by their count.
+  auto work_of = [](const RunSpec& r) {
+    const RunConfig c = parse_config_text("", r.settings);
+    return static_cast<double>(c.particles) * c.collisions_per_particle;
+  };
+  double total_work = 0.0;
+  for (const RunSpec* r : todo) total_work += work_of(*r);
   std::atomic<std::size_t> next{0}, done{0};
   std::mutex lock;
   std::vector<std::string> failures;
   std::set<std::string> running;
-  auto report = [&](const std::string& what) {
+  double done_work = 0.0;
+  auto report = [&](const std::string& what) {  // call with `lock` held
     if (!progress) return;
     const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    const double eta = done > 0 ? elapsed * static_cast<double>(todo.size() - done) / static_cast<double>(done) : NAN;
-    std::fprintf(stderr, "reproduce: %zu/%zu runs done (%zu cached), %zu running, %.0fs elapsed, ETA %s  %s\n",
-                 done.load(), todo.size(), result.cached, running.size(), elapsed,
+    const double eta = done_work > 0 ? elapsed * (total_work - done_work) / done_work : NAN;
+    std::fprintf(stderr, "reproduce: %zu/%zu runs done (%zu cached), %zu running, %.0f%% of the work, %.0fs elapsed, ETA %s  %s\n",
+                 done.load(), todo.size(), result.cached, running.size(),
+                 total_work > 0 ? 100.0 * done_work / total_work : 100.0, elapsed,
                  std::isfinite(eta) ? (std::to_string(static_cast<int>(eta)) + "s").c_str() : "--", what.c_str());
   };
   auto worker = [&] {
@@ -100,12 +109,27 @@ PlanResult execute_plan(const std::vector<RunSpec>& plan, const std::string& cac
       std::lock_guard<std::mutex> g(lock);
       running.erase(r.id());
       ++done;
+      done_work += work_of(r);
       report("finished " + r.figure + " " + r.label);
     }
   };
+  // a heartbeat while long runs are in progress
+  std::atomic<bool> finished{false};
+  std::thread heartbeat([&] {
+    auto last = std::chrono::steady_clock::now();
+    while (!finished) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(200));
+      if (std::chrono::steady_clock::now() - last < std::chrono::seconds(30)) continue;
+      last = std::chrono::steady_clock::now();
+      std::lock_guard<std::mutex> g(lock);
+      report("(working)");
+    }
+  });
   std::vector<std::thread> pool;
   for (int t = 0; t < std::max(1, jobs); ++t) pool.emplace_back(worker);
   for (auto& t : pool) t.join();
+  finished = true;
+  heartbeat.join();
   result.executed = todo.size();
   result.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (!failures.empty()) {

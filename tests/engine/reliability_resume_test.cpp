@@ -61,10 +61,12 @@ int kill_and_compare(const std::string& name, const std::vector<std::string>& se
     }
     UNSCOPED_INFO("kill " << k << " after " << ms << " ms: " << (rc == -SIGKILL ? "killed" : "had finished"));
     if (rc != -SIGKILL) break;
-    // the run file stays readable after a kill, with the rows of every completed sample
-    RunFileReader partial(killed.string());
-    CHECK(partial.parameter("status") == "running");
-    CHECK(partial.observable(run_file::observable::temperature).rows() > 0);
+    {  // the run file stays readable after a kill, with the rows of every completed sample
+      // (and is closed again before the resume: HDF5 locks a file open for reading)
+      RunFileReader partial(killed.string());
+      CHECK(partial.parameter("status") == "running");
+      CHECK(partial.observable(run_file::observable::temperature).rows() > 0);
+    }
     pid = spawn({"run", "--quiet", "--resume", killed.string()});
   }
   if (hits == kills) {
@@ -119,7 +121,9 @@ TEST_CASE("a checkpoint is rounded up to the next sample and wall-clock checkpoi
   // samples (every sample vs none within the run) give the same datasets
   REQUIRE(run_to_end(run_args(with({"run.checkpoint_wall_seconds=1e-9"}), dir / "b.h5")) == 0);
   REQUIRE(run_to_end(run_args(with({"run.checkpoint_wall_seconds=1e9"}), dir / "c.h5")) == 0);
-  CHECK(differing_datasets((dir / "b.h5").string(), (dir / "c.h5").string()).empty());
+  // (the configuration dataset records the different key values)
+  CHECK(differing_datasets((dir / "b.h5").string(), (dir / "c.h5").string()) ==
+        std::vector<std::string>{"/parameters/config"});
   fs::remove_all(dir);
 }
 
