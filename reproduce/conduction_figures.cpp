@@ -36,6 +36,19 @@ std::vector<render::XBand> knudsen_bands(const analysis::ConductionProfiles& p) 
   return bands;
 }
 
+render::Panel profile_panel(const std::string& title, const std::string& ylabel, const analysis::Profile& profile,
+                            const analysis::ConductionProfiles& all, render::Color colour) {
+  render::Panel panel;
+  panel.title = title;
+  panel.x = {"x / σ", render::AxisScale::linear, 0.0, all.pressure_xx.position.back() + 0.5};
+  panel.y = {ylabel, render::AxisScale::linear, std::nullopt, std::nullopt};
+  panel.series.push_back(marker_series("MD", profile.position, profile.value, profile.standard_error, colour));
+  panel.series.back().marker_size = 3.5;
+  panel.x_bands = knudsen_bands(all);
+  panel.legend = false;
+  return panel;
+}
+
 void write_profile_csv(const analysis::ConductionProfiles& p, const std::string& path) {
   Table t;
   const std::size_t n = p.number_density.value.size();

@@ -21,6 +21,10 @@ analysis::ConductionProfiles conduction_profiles(const FigureContext& ctx, const
 /// Grey bands over the Knudsen layers (2.5 local mean free paths from each wall).
 std::vector<render::XBand> knudsen_bands(const analysis::ConductionProfiles& p);
 
+/// One profile panel: MD points with error bars over x, the Knudsen layers shaded, no legend.
+render::Panel profile_panel(const std::string& title, const std::string& ylabel, const analysis::Profile& profile,
+                            const analysis::ConductionProfiles& all, render::Color colour);
+
 /// Writes the profile table (x, n, T, q, q_NS, P_xx at centres, λ, bulk flag) as CSV.
 void write_profile_csv(const analysis::ConductionProfiles& p, const std::string& path);
 

@@ -11,19 +11,6 @@ namespace {
 
 std::vector<RunSpec> plan(Quality q) { return {conduction_spec("fig5", 0.0, q)}; }
 
-render::Panel profile_panel(const std::string& title, const std::string& ylabel, const analysis::Profile& p,
-                            const analysis::ConductionProfiles& all, render::Color colour) {
-  render::Panel panel;
-  panel.title = title;
-  panel.x = {"x / σ", render::AxisScale::linear, 0.0, all.pressure_xx.position.back() + 0.5};
-  panel.y = {ylabel, render::AxisScale::linear, std::nullopt, std::nullopt};
-  panel.series.push_back(marker_series("MD", p.position, p.value, p.standard_error, colour));
-  panel.series.back().marker_size = 3.5;
-  panel.x_bands = knudsen_bands(all);
-  panel.legend = false;
-  return panel;
-}
-
 FigureResult make(const FigureContext& ctx, const std::vector<RunSpec>& runs) {
   FigureResult result;
   const analysis::ConductionProfiles p = conduction_profiles(ctx, runs.front());

@@ -27,14 +27,7 @@ FigureResult make(const FigureContext& ctx, const std::vector<RunSpec>& runs) {
   chart.columns = 3;
   auto panel = [&](const std::string& title, const std::string& ylabel, const analysis::Profile& prof,
                    render::Color colour) {
-    render::Panel pn;
-    pn.title = title;
-    pn.x = {"x / σ", render::AxisScale::linear, 0.0, p.pressure_xx.position.back() + 0.5};
-    pn.y = {ylabel, render::AxisScale::linear, std::nullopt, std::nullopt};
-    pn.series.push_back(marker_series("MD", prof.position, prof.value, prof.standard_error, colour));
-    pn.series.back().marker_size = 3.5;
-    pn.x_bands = knudsen_bands(p);
-    pn.legend = false;
+    render::Panel pn = profile_panel(title, ylabel, prof, p, colour);
     if (p.temperature_minimum) {
       render::MarkerLine m;
       m.position = p.temperature_minimum->position;
