@@ -64,6 +64,7 @@ void write_checkpoint(const std::string& path, const CheckpointState& s) {
     write_u64(g.id(), "sample_index", s.sample_index);
     write_u64(g.id(), "snapshot_index", s.snapshot_index);
     write_u64(g.id(), "checkpoint_index", s.checkpoint_index);
+    write_u64(g.id(), "rebuild_index", s.rebuild_index);
     write_u64(g.id(), "last_sample_elastic_by_tc", s.last_sample_elastic_by_tc);
     write_u64(g.id(), "last_sample_collisions", s.last_sample_collisions);
     write_u64(g.id(), "samples_written", s.samples_written);
@@ -117,6 +118,7 @@ CheckpointState read_checkpoint(const std::string& path) {
     s.sample_index = read_u64(g.id(), "sample_index");
     s.snapshot_index = read_u64(g.id(), "snapshot_index");
     s.checkpoint_index = read_u64(g.id(), "checkpoint_index");
+    s.rebuild_index = read_u64(g.id(), "rebuild_index");
     s.last_sample_elastic_by_tc = read_u64(g.id(), "last_sample_elastic_by_tc");
     s.last_sample_collisions = read_u64(g.id(), "last_sample_collisions");
     s.samples_written = read_u64(g.id(), "samples_written");

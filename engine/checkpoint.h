@@ -35,7 +35,7 @@ struct CheckpointState {
   double shear_start_offset = 0.0;
   double shear_offset = 0.0;           ///< δ(time), for information
   // the sampling loop
-  std::uint64_t sample_index = 0, snapshot_index = 0, checkpoint_index = 0;
+  std::uint64_t sample_index = 0, snapshot_index = 0, checkpoint_index = 0, rebuild_index = 0;
   std::uint64_t last_sample_elastic_by_tc = 0, last_sample_collisions = 0;
   std::uint64_t samples_written = 0, frames_written = 0;  ///< run-file rows at the checkpoint
 

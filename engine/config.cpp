@@ -34,7 +34,8 @@ const KeySpec key_specs[] = {
      "collisions per particle between checkpoints RUN.h5.checkpoint, ≥ 0 (0: off; taken at the first sample at or "
      "after each multiple)"},
     {"run.checkpoint_wall_seconds", "0",
-     "wall-clock seconds between checkpoints, ≥ 0 (0: off; taken at the next sample; rebuilds at every sample)"},
+     "wall-clock seconds between checkpoints, ≥ 0 (0: off; taken at the next sample after a multiple of 10 "
+     "collisions per particle)"},
     {"run.check_event_order", "false", "true | false: assert that events are processed in time order"},
     {"output.file", "run.h5", "run file path (H5MD); `-o` overrides"},
     {"output.sample_interval", "1", "collisions per particle between samples, > 0"},

@@ -34,9 +34,10 @@ struct RunConfig {
   /// sample at or after each multiple (samples are the only points without open intervals), so
   /// the effective interval is rounded up to a whole number of output.sample_interval.
   double checkpoint_interval = 0.0;
-  /// Wall-clock seconds between checkpoints (0: off); taken at the first sample after it elapses.
-  /// The simulation is then rebuilt at every sample, so the trajectory does not depend on when
-  /// the wall-clock checkpoints happen to fall.
+  /// Wall-clock seconds between checkpoints (0: off); taken at the first rebuild point after it
+  /// elapses. Rebuild points are the first sample after every 10 collisions per particle; the
+  /// simulation is rebuilt there whether a checkpoint is due or not, so the trajectory does not
+  /// depend on when the wall-clock checkpoints happen to fall.
   double checkpoint_wall_seconds = 0.0;
   bool check_event_order = false;          ///< assertion mode: every event time ≥ the previous one
   // [output]

@@ -153,7 +153,10 @@ RunSummary run_system(const RunConfig& cfg, const RunOptions& opt, Boundary boun
   const std::string checkpoint_file = checkpoint_path(summary.output);
   const std::string run_id = resume ? resume->run_id : new_run_id();
   const Frame layout = make_frame<D>(sim.view(), geometry, kin.shear_rate, offset_of(sim.boundary(), sim.time()));
-  if (!resume) std::filesystem::remove(checkpoint_file);  // left over from an earlier run of this path
+  if (!resume) {  // left over from an earlier run of this path
+    std::filesystem::remove(checkpoint_file);
+    std::filesystem::remove(checkpoint_file + ".tmp");
+  }
   RunFileWriter writer = resume ? RunFileWriter(summary.output, layout, {resume->samples_written, resume->frames_written})
                                 : RunFileWriter(summary.output, cfg, layout, extra);
   namespace ob = run_file::observable;
@@ -274,6 +277,7 @@ RunSummary run_system(const RunConfig& cfg, const RunOptions& opt, Boundary boun
     cp.sample_index = sample_index;
     cp.snapshot_index = snapshot_index;
     cp.checkpoint_index = checkpoint_index;
+    cp.rebuild_index = rebuild_index;
     cp.last_sample_elastic_by_tc = last_tc;
     cp.last_sample_collisions = last_coll;
     cp.samples_written = samples_written;
@@ -283,6 +287,10 @@ RunSummary run_system(const RunConfig& cfg, const RunOptions& opt, Boundary boun
     last_checkpoint = Clock::now();
   };
   const bool checkpoints_by_wall = cfg.checkpoint_wall_seconds > 0.0;
+  // A rebuild costs about one prediction per particle; every 10 collisions per particle keeps it
+  // to a few per cent of the event loop (measured: rebuilding at every sample of Δτ = 1 costs 60%).
+  constexpr double wall_rebuild_interval = 10.0;
+  std::uint64_t rebuild_index = resume ? resume->rebuild_index : 1;
 
   if (!resume) sample(sim.view(), true);
   Progress progress("run " + to_string(cfg.geometry) + " N=" + std::to_string(n), cfg.collisions_per_particle,
@@ -304,10 +312,18 @@ RunSummary run_system(const RunConfig& cfg, const RunOptions& opt, Boundary boun
                                      s.collisions() >= collisions_at(checkpoint_index * cfg.checkpoint_interval);
       if (due_by_collisions)
         while (collisions_at(checkpoint_index * cfg.checkpoint_interval) <= s.collisions()) ++checkpoint_index;
-      if (due_by_collisions || (checkpoints_by_wall && seconds_since(last_checkpoint) >= cfg.checkpoint_wall_seconds))
+      // Wall-clock checkpoints fall only on fixed rebuild points (the first sample after every
+      // wall_rebuild_interval collisions per particle), where the simulation is rebuilt whether or
+      // not a checkpoint is due: the trajectory does not depend on the clock.
+      bool rebuild_point = false;
+      if (checkpoints_by_wall && s.collisions() >= collisions_at(rebuild_index * wall_rebuild_interval)) {
+        rebuild_point = true;
+        while (collisions_at(rebuild_index * wall_rebuild_interval) <= s.collisions()) ++rebuild_index;
+      }
+      if (due_by_collisions || (rebuild_point && seconds_since(last_checkpoint) >= cfg.checkpoint_wall_seconds))
         take_checkpoint(s);
-      else if (checkpoints_by_wall)
-        s.rebuild();  // every sample is a potential checkpoint: keep the trajectory independent of the clock
+      else if (rebuild_point)
+        s.rebuild();
       s.set_collision_trigger(std::min(target_collisions, collisions_at(sample_index * cfg.sample_interval)));
       return true;
     });
@@ -323,6 +339,7 @@ RunSummary run_system(const RunConfig& cfg, const RunOptions& opt, Boundary boun
   writer.flush();
   // The run file is final: a checkpoint could only resume into rows that no longer exist.
   std::filesystem::remove(checkpoint_file);
+  std::filesystem::remove(checkpoint_file + ".tmp");  // left by a process killed while writing one
   summary.wall_seconds = seconds_since(t0);
   summary.collisions_per_particle = 2.0 * static_cast<double>(sim.collisions()) / static_cast<double>(n);
   summary.time = sim.time();

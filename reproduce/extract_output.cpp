@@ -211,6 +211,8 @@ ExtractOutputs write_extract_outputs(const std::vector<PointResult>& points, con
       h5::Handle g = h5::create_group(fg.id(), nf.coefficient);
       h5::write_string_attribute(g.id(), "form", nf.fit.form());
       h5::write_string_attribute(g.id(), "note", nf.fit.note);
+      h5::write_double_attribute(g.id(), "points", static_cast<double>(nf.fit.points));
+      if (nf.fit.terms.empty()) continue;
       h5::write_string_array_attribute(g.id(), "terms", nf.fit.terms);
       h5::write_double_dataset(g.id(), "coefficients", nf.fit.coefficients, {nf.fit.coefficients.size()}, "1");
       h5::write_double_dataset(g.id(), "standard_errors", nf.fit.standard_errors, {nf.fit.standard_errors.size()}, "1");

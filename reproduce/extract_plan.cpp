@@ -103,11 +103,11 @@ ExtractPlan plan_extraction(const ExtractRequest& request) {
       if (request.conductivity) {
         ConductionDesign cd;
         cd.particles = s.conduction_particles;
-        // Box L_x = 2 L_y = 2 L_z. The force is scaled so that the pressure drop across the box is
-        // about 40% of the pressure, |F| L_x ≈ 0.4 p*(φ, e) T_c: that is where fig6's F = −0.015 at
-        // φ = 0.1 (L_x = 40σ) separates ∇T = 0 from ∇n = 0 without collapsing the gas onto the cold wall.
+        // Box L_x = 2 L_y = 2 L_z. |F| L_x = 0.6 T_c: fig6's F = −0.015 at L_x = 40σ, which separates
+        // ∇T = 0 from ∇n = 0 at φ = 0.1, e = 0.9 without collapsing the gas onto the cold wall (a force
+        // scaled with p*(φ) instead packed φ ≥ 0.2 to φ ≈ 0.6 at the cold wall: measured).
         const double lx = 2.0 * std::cbrt(cd.particles * (pi / 6.0) / phi / 2.0);
-        cd.force = -0.4 * analysis::reduced_pressure(3, phi, e) / lx;
+        cd.force = -0.6 / lx;
         cd.plain = conduction_run("extract", cd.particles, phi, e, 0.0, 1, s.conduction_length, 10.0, d);
         cd.forced = conduction_run("extract", cd.particles, phi, e, cd.force, 1, s.conduction_length, 10.0, d);
         p.conduction = cd;

@@ -116,23 +116,28 @@ bool coefficients_separable(const IdentifiabilityInputs& in) {
   const bool well_conditioned = in.condition_number && *in.condition_number <= collinearity_condition;
   const bool separated = in.zero_separation && in.zero_separation_error &&
                          *in.zero_separation > 2.0 * *in.zero_separation_error;
-  return in.force ? (well_conditioned || separated) : well_conditioned;
+  // Without a force the pressure is uniform, so locally ∇n = −n∇T/(T(1 + φ∂_φ ln p*)): the two columns
+  // differ only through the x-variation of that factor, which is confounded with the x-variation of
+  // k(φ, T) and µ(φ, T) themselves. A well-conditioned constant-coefficient fit is then an artefact of
+  // assuming constant coefficients, not an identification: no force, no separation.
+  return in.force && (well_conditioned || separated);
 }
 
 std::vector<TrapFlag> identifiability_flags(const IdentifiabilityInputs& in, FluxRole role) {
   std::vector<TrapFlag> out;
   const std::string cond_rule = "k, µ separable if cond([−∇T, −∇n]) ≤ 10 (|corr| ≲ 0.98)";
   if (in.condition_number) {
-    const bool ok = *in.condition_number <= collinearity_condition;
+    const bool ok = in.force && *in.condition_number <= collinearity_condition;
     Verdict v = ok ? Verdict::clean : Verdict::caution;
     std::string reason;
     if (ok)
       reason = "∇T and ∇n are independent enough to fit k and µ together (condition number " +
                fmt(*in.condition_number) + ", corr(k, µ) = " + fmt(in.correlation.value_or(NAN)) + ")";
     else if (!in.force)
-      reason = "k and µ cannot be separated: without a force the pressure is uniform, so ∇n ∝ ∇T (condition number " +
-               fmt(*in.condition_number) + ", corr(k, µ) = " + fmt(in.correlation.value_or(NAN)) +
-               "); a Fourier fit gives the effective conductivity k − µ/(1 + φ∂_φ ln p*) in reduced units";
+      reason = "k and µ cannot be separated: without a force the pressure is uniform, so locally ∇n = −n∇T/(T(1 + "
+               "φ∂ln p*)) and the two-coefficient fit (condition number " + fmt(*in.condition_number) +
+               ", corr(k, µ) = " + fmt(in.correlation.value_or(NAN)) +
+               ") only separates them by assuming k and µ constant across the box; a Fourier fit gives the effective conductivity k − µ/(1 + φ∂_φ ln p*) in reduced units";
     else
       reason = "the two-coefficient fit is collinear (condition number " + fmt(*in.condition_number) +
                "); only the point extractions at ∇T = 0 and ∇n = 0 can separate k and µ";

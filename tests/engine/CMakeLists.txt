@@ -21,9 +21,20 @@ grainflow_add_tests(grainflow_engine_physics_tests physics
 target_link_libraries(grainflow_engine_physics_tests PRIVATE grainflow_engine grainflow_analysis grainflow_run_data)
 
 # Reliability: checkpoints, SIGKILL + resume, determinism, hostile input (reliability_*.cpp).
+grainflow_add_tests(grainflow_reliability_unit_tests unit
+  reliability_input_test.cpp
+  reliability_determinism_test.cpp
+)
+target_link_libraries(grainflow_reliability_unit_tests PRIVATE grainflow_engine)
+
 grainflow_add_tests(grainflow_reliability_tests physics
   reliability_resume_test.cpp
 )
 target_link_libraries(grainflow_reliability_tests PRIVATE grainflow_engine)
 target_compile_definitions(grainflow_reliability_tests PRIVATE GRAINFLOW_BINARY="$<TARGET_FILE:grainflow>")
 add_dependencies(grainflow_reliability_tests grainflow)
+
+grainflow_add_tests(grainflow_reliability_long_tests physics_long
+  reliability_long_test.cpp
+)
+target_link_libraries(grainflow_reliability_long_tests PRIVATE grainflow_engine)

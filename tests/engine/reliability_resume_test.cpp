@@ -1,8 +1,8 @@
 // Crash safety and exact resume: `grainflow run` is killed with SIGKILL at random moments (after
 // its first checkpoint), resumed with `grainflow run --resume`, possibly killed again, and the
 // final run file must equal an uninterrupted run's dataset for dataset, byte for byte (positions,
-// velocities, every observable and its clock). Also: the same configuration and seed give
-// byte-identical datasets, with and without the event-order assertion mode.
+// velocities, every observable and its clock). Determinism without kills:
+// reliability_determinism_test.cpp.
 #include <catch2/catch.hpp>
 
 #include <chrono>
@@ -124,33 +124,6 @@ TEST_CASE("a checkpoint is rounded up to the next sample and wall-clock checkpoi
   // (the configuration dataset records the different key values)
   CHECK(differing_datasets((dir / "b.h5").string(), (dir / "c.h5").string()) ==
         std::vector<std::string>{"/parameters/config"});
-  fs::remove_all(dir);
-}
-
-TEST_CASE("same configuration and seed give byte-identical datasets, event-order checking on or off",
-          "[unit][reliability]") {
-  const fs::path dir = scratch("determinism");
-  for (const std::string geometry : {"hcs", "shear", "conduction"}) {
-    INFO(geometry);
-    auto config = [&](bool check) {
-      return parse_config_text("", {"system.geometry=" + geometry, "system.particles=150",
-                                    "system.packing_fraction=0.2", "run.collisions_per_particle=40",
-                                    "output.snapshot_interval=20", std::string("run.check_event_order=") +
-                                                                         (check ? "true" : "false")});
-    };
-    RunOptions opt;
-    opt.progress = false;
-    opt.output = (dir / (geometry + "1.h5")).string();
-    execute_run(config(false), opt);
-    opt.output = (dir / (geometry + "2.h5")).string();
-    execute_run(config(false), opt);
-    opt.output = (dir / (geometry + "3.h5")).string();
-    execute_run(config(true), opt);
-    CHECK(differing_datasets((dir / (geometry + "1.h5")).string(), (dir / (geometry + "2.h5")).string()).empty());
-    // the configuration dataset records the key; everything else must match
-    auto diff = differing_datasets((dir / (geometry + "1.h5")).string(), (dir / (geometry + "3.h5")).string());
-    CHECK(diff == std::vector<std::string>{"/parameters/config"});
-  }
   fs::remove_all(dir);
 }
 

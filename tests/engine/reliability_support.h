@@ -44,6 +44,7 @@ inline std::string read_text(const std::filesystem::path& path) {
   return text;
 }
 
+#ifdef GRAINFLOW_BINARY
 /// Starts `grainflow args...` with stdout sent to /dev/null and stderr to child_log(); returns its pid.
 inline pid_t spawn(const std::vector<std::string>& args) {
   const pid_t pid = ::fork();
@@ -82,6 +83,8 @@ inline bool wait_for_file(pid_t pid, const std::filesystem::path& path, double t
   }
   return false;
 }
+
+#endif  // GRAINFLOW_BINARY
 
 /// Every dataset of a file (absolute path → raw bytes in the file's own type).
 inline std::map<std::string, std::vector<unsigned char>> all_datasets(const std::string& path) {
