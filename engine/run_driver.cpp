@@ -189,12 +189,13 @@ RunSummary run_system(const RunConfig& cfg, const RunOptions& opt, Boundary boun
 
   const auto target_collisions = static_cast<std::uint64_t>(std::llround(cfg.collisions_per_particle * n / 2.0));
   auto collisions_at = [&](double tau) { return static_cast<std::uint64_t>(std::llround(tau * n / 2.0)); };
-  std::uint64_t sample_index = 0, snapshot_index = 0, checkpoint_index = 1;
+  std::uint64_t sample_index = 0, snapshot_index = 0, checkpoint_index = 1, rebuild_index = 1;
   std::uint64_t last_tc = 0, last_coll = 0;
   std::uint64_t samples_written = 0, frames_written = 0;
   if (resume) {
     snapshot_index = resume->snapshot_index;
     checkpoint_index = resume->checkpoint_index;
+    rebuild_index = resume->rebuild_index;
     last_tc = resume->last_sample_elastic_by_tc;
     last_coll = resume->last_sample_collisions;
     samples_written = resume->samples_written;
@@ -290,7 +291,6 @@ RunSummary run_system(const RunConfig& cfg, const RunOptions& opt, Boundary boun
   // A rebuild costs about one prediction per particle; every 10 collisions per particle keeps it
   // to a few per cent of the event loop (measured: rebuilding at every sample of Δτ = 1 costs 60%).
   constexpr double wall_rebuild_interval = 10.0;
-  std::uint64_t rebuild_index = resume ? resume->rebuild_index : 1;
 
   if (!resume) sample(sim.view(), true);
   Progress progress("run " + to_string(cfg.geometry) + " N=" + std::to_string(n), cfg.collisions_per_particle,

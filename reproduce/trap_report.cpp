@@ -113,14 +113,15 @@ TrapFlag flux_law_flag(std::optional<double> d, FluxRole role) {
 }
 
 bool coefficients_separable(const IdentifiabilityInputs& in) {
-  const bool well_conditioned = in.condition_number && *in.condition_number <= collinearity_condition;
   const bool separated = in.zero_separation && in.zero_separation_error &&
                          *in.zero_separation > 2.0 * *in.zero_separation_error;
   // Without a force the pressure is uniform, so locally ∇n = −n∇T/(T(1 + φ∂_φ ln p*)): the two columns
   // differ only through the x-variation of that factor, which is confounded with the x-variation of
   // k(φ, T) and µ(φ, T) themselves. A well-conditioned constant-coefficient fit is then an artefact of
-  // assuming constant coefficients, not an identification: no force, no separation.
-  return in.force && (well_conditioned || separated);
+  // assuming constant coefficients, not an identification: no force, no separation. With a force the
+  // identification is the pair of point values, which needs the two zeros apart; conditioning alone
+  // is not enough (Hrenya 2010: they often coincide).
+  return in.force && separated;
 }
 
 std::vector<TrapFlag> identifiability_flags(const IdentifiabilityInputs& in, FluxRole role) {

@@ -24,6 +24,7 @@ CC="$cc" CXX="$cxx" cmake -S "$here" -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebIn
 cmake --build "$build" -j "$jobs" --target $(printf 'grainflow_fuzz_%s ' "${targets[@]}")
 
 export ASAN_OPTIONS="${ASAN_OPTIONS:-detect_leaks=1:suppressions=$here/fuzz/asan_suppressions.txt}"
+export LSAN_OPTIONS="${LSAN_OPTIONS:-suppressions=$here/fuzz/lsan_suppressions.txt}"
 export UBSAN_OPTIONS="${UBSAN_OPTIONS:-halt_on_error=1:print_stacktrace=1}"
 status=0
 for t in "${targets[@]}"; do

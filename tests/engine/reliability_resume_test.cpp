@@ -117,8 +117,8 @@ TEST_CASE("a checkpoint is rounded up to the next sample and wall-clock checkpoi
     return extra;
   };
   REQUIRE(run_to_end(run_args(with({"run.checkpoint_interval=2.5"}), dir / "a.h5")) == 0);
-  // wall-clock checkpoints rebuild at every sample: two runs whose checkpoints fall at different
-  // samples (every sample vs none within the run) give the same datasets
+  // wall-clock checkpoints fall on fixed rebuild points (every 10 collisions per particle): two
+  // runs whose checkpoints fall differently (at every rebuild point vs never) give the same datasets
   REQUIRE(run_to_end(run_args(with({"run.checkpoint_wall_seconds=1e-9"}), dir / "b.h5")) == 0);
   REQUIRE(run_to_end(run_args(with({"run.checkpoint_wall_seconds=1e9"}), dir / "c.h5")) == 0);
   // (the configuration dataset records the different key values)
