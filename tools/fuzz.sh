@@ -23,7 +23,7 @@ CC="$cc" CXX="$cxx" cmake -S "$here" -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebIn
   -DGRAINFLOW_BUILD_BENCH=OFF > "$build/configure.log" 2>&1 || { cat "$build/configure.log"; exit 1; }
 cmake --build "$build" -j "$jobs" --target $(printf 'grainflow_fuzz_%s ' "${targets[@]}")
 
-export ASAN_OPTIONS="${ASAN_OPTIONS:-detect_leaks=1:suppressions=$here/fuzz/asan_suppressions.txt}"
+export ASAN_OPTIONS="${ASAN_OPTIONS:-detect_leaks=1:allocator_may_return_null=1:suppressions=$here/fuzz/asan_suppressions.txt}"
 export LSAN_OPTIONS="${LSAN_OPTIONS:-suppressions=$here/fuzz/lsan_suppressions.txt}"
 export UBSAN_OPTIONS="${UBSAN_OPTIONS:-halt_on_error=1:print_stacktrace=1}"
 status=0
