@@ -22,6 +22,9 @@ inline constexpr const char* parameters_config = "/parameters/config";    ///< t
 inline constexpr const char* parameters_version = "/parameters/version";  ///< grainflow version string
 inline constexpr const char* results_group = "/results";                  ///< analysis results (written by `analyze`)
 
+/// Attribute that carries the unit of the particle elements (position, velocity, box edges and their
+/// time), instead of H5MD's `unit`, which MDAnalysis refuses for reduced units.
+inline constexpr const char* particle_unit_attribute = "reduced_unit";
 inline constexpr const char* length_unit = "sigma";
 inline constexpr const char* time_unit = "sigma*sqrt(m/T_ref)";
 inline constexpr const char* velocity_unit = "sqrt(T_ref/m)";

@@ -46,6 +46,13 @@ RunFileWriter::RunFileWriter(const std::string& path, const RunConfig& config, c
                                                run_file::velocity_unit, true, position_.get());
   edges_ = std::make_unique<h5::TimeSeries>(file_.id(), run_file::box_edges, std::vector<hsize_t>{d, d},
                                             run_file::length_unit, false, position_.get());
+  // The particle elements hold reduced numbers (lengths in σ, times in σ√(m/T_ref)). MDAnalysis's
+  // H5MD reader rejects any `unit` string it does not know, even with convert_units=False, so these
+  // elements carry their unit as `reduced_unit` (H5MD makes `unit` optional); observables keep `unit`.
+  for (const std::string& dataset : {std::string(run_file::position) + "/value", std::string(run_file::position) + "/time",
+                                     std::string(run_file::velocity) + "/value", std::string(run_file::box_edges) + "/value"})
+    if (H5Arename_by_name(file_.id(), dataset.c_str(), "unit", run_file::particle_unit_attribute, H5P_DEFAULT) < 0)
+      throw h5::Error("HDF5: cannot label the unit of " + dataset);
   if (geometry_ == FrameGeometry::lees_edwards) {
     offset_ = std::make_unique<h5::TimeSeries>(file_.id(), std::string(run_file::lees_edwards_group) + "/offset",
                                                std::vector<hsize_t>{}, run_file::length_unit, false, position_.get());
