@@ -25,3 +25,7 @@ if(TARGET grainflow_reproduce)
   grainflow_add_tests(grainflow_workflow_tests unit plan_test.cpp)
   target_link_libraries(grainflow_workflow_tests PRIVATE grainflow_reproduce)
 endif()
+
+grainflow_add_tests(grainflow_onset_physics_tests physics onset_physics_test.cpp)
+target_compile_definitions(grainflow_onset_physics_tests PRIVATE GRAINFLOW_BINARY="$<TARGET_FILE:grainflow>")
+add_dependencies(grainflow_onset_physics_tests grainflow)
