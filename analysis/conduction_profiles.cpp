@@ -258,6 +258,10 @@ ConductionProfiles analyse_conduction(const StripSeries& s, const ConductionOpti
   FluxLawData data{out.heat_flux, out.temperature_gradient, out.density_gradient, fit_mask};
   if (std::count(fit_mask.begin(), fit_mask.end(), true) >= 4) {
     out.flux_laws = compare_flux_laws(data);
+    FluxLawData everything = data;  // what one gets without the 2.5 λ rule
+    everything.bulk.assign(n, true);
+    everything.bulk.front() = everything.bulk.back() = false;
+    out.flux_laws_with_layers = compare_flux_laws(everything);
     out.mu_at_zero_temperature_gradient = diffusive_heat_at_zero_temperature_gradient(data);
     out.k_at_zero_density_gradient = conductivity_at_zero_density_gradient(data);
   }

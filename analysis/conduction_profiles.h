@@ -68,6 +68,7 @@ struct ConductionProfiles {
   std::optional<ZeroCrossing> heat_flux_zero;        ///< q = 0
   // flux-law analysis over the bulk
   FluxLawComparison flux_laws;  ///< q = −k∇T against q = −k∇T − μ∇n (AIC), over the bulk
+  FluxLawComparison flux_laws_with_layers;  ///< the same fits over every interior strip (Knudsen layers included)
   std::optional<PointCoefficient> mu_at_zero_temperature_gradient;
   std::optional<PointCoefficient> k_at_zero_density_gradient;
   double navier_stokes_bulk_error = 0.0;  ///< rms |q − q_NS| / rms |q| over the bulk (3D)
