@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <map>
 #include <mutex>
 #include <set>
 #include <sstream>
@@ -22,11 +23,20 @@ std::string to_string(Quality q) { return q == Quality::quick ? "quick" : "paper
 std::string RunSpec::config_ini() const { return parse_config_text("", settings).to_ini(); }
 
 std::string RunSpec::id() const {
-  // FNV-1a 64-bit over the resolved configuration: the same physics gives the same cache entry.
+  // FNV-1a 64-bit over the resolved keys that differ from their defaults: the same physics gives
+  // the same cache entry, and a new configuration key (with a default) leaves old caches valid.
+  static const std::map<std::string, std::string> defaults = parse_config_text("", {}).resolved;
   std::uint64_t h = 1469598103934665603ull;
-  for (unsigned char c : config_ini()) {
-    h ^= c;
-    h *= 1099511628211ull;
+  auto mix = [&h](const std::string& text) {
+    for (unsigned char c : text) {
+      h ^= c;
+      h *= 1099511628211ull;
+    }
+  };
+  for (const auto& [key, value] : parse_config_text("", settings).resolved) {
+    const auto d = defaults.find(key);
+    if (d != defaults.end() && d->second == value) continue;
+    mix(key + "=" + value + "\n");
   }
   char text[17];
   std::snprintf(text, sizeof text, "%016llx", static_cast<unsigned long long>(h));

@@ -18,7 +18,7 @@ struct RunSpec {
   std::string figure;                  ///< recipe that asked for it first
   std::string label;                   ///< e.g. "N=1000 seed=2"
   std::vector<std::string> settings;   ///< section.key=value
-  std::string id() const;              ///< 16 hex digits (FNV-1a of the resolved INI)
+  std::string id() const;              ///< 16 hex digits (FNV-1a of the resolved non-default keys)
   std::string config_ini() const;      ///< the resolved configuration
 };
 
