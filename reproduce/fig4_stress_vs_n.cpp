@@ -2,6 +2,7 @@
 // (φ = 0.3, e = 0.85) against the number of particles, error bars from seeds, beside the
 // homogeneous kinetic-theory values (Garzó–Dufty 1999 at Navier–Stokes order, Lun et al. 1984)
 // and the established-MD value at N = 1372 (issue 4: 0.284 ± 0.5%).
+#include <algorithm>
 #include <cmath>
 
 #include "analysis/kinetic_theory.h"
@@ -135,13 +136,22 @@ FigureResult make(const FigureContext& ctx, const std::vector<RunSpec>& runs) {
       "inhomogeneity index of the last frame at N = " + format(n_axis.back(), 5) + ": " + format(d.inhomogeneity, 3) +
           " (homogeneous < 2); S* spread over all N: " + format(100 * (highest - lowest) / lowest, 2) + "%"));
   result.checks.push_back(check_close("S* levels off: the last two sizes agree", last, before_last, 0.05));
+  const std::size_t plateau_from = static_cast<std::size_t>(
+      std::find(n_axis.begin(), n_axis.end(), double(reference_md_particles)) - n_axis.begin());
+  double plateau_low = stress[plateau_from], plateau_high = stress[plateau_from];
+  for (std::size_t k = plateau_from; k < stress.size(); ++k) {
+    plateau_low = std::min(plateau_low, stress[k]);
+    plateau_high = std::max(plateau_high, stress[k]);
+  }
   result.notes.push_back(
       "Hrenya 2010 Fig. 4 shows S* rising with N and levelling off, attributed to clusters (Liss & Glasser 2001). "
-      "grainflow measures S* = " + format(lowest, 4) + " … " + format(highest, 4) + " from N = " +
-      format(n_axis.front(), 4) + " to " + format(n_axis.back(), 5) +
-      (homogeneous ? ": flat, and the largest box stays homogeneous, so at φ = 0.3, e = 0.85 and these sizes no "
-                     "cluster-driven rise is seen."
-                   : ": the largest box clusters."));
+      "grainflow: S* rises by " + format(100 * (stress[plateau_from] - stress.front()) / stress.front(), 2) +
+      "% from N = " + format(n_axis.front(), 4) + " to N = " + format(n_axis[plateau_from], 5) +
+      ", then stays within " + format(plateau_low, 4) + " … " + format(plateau_high, 4) + " up to N = " +
+      format(n_axis.back(), 5) +
+      (homogeneous ? "; the largest box stays homogeneous, so the rise is a small-box effect, not clusters, at "
+                     "φ = 0.3, e = 0.85"
+                   : "; the largest box clusters"));
   result.notes.push_back("The plateau value of the paper's Fig. 4 is not confirmed (physics.md §4.5); the "
                          "checks compare with the established-MD value at N = 1372.");
   return result;
