@@ -127,10 +127,10 @@ class LeesEdwardsBoundary {
 
   void cross_face(const CellGrid<D>& grid, Coords& c, int axis, int direction, Vec<D>& x, Vec<D>& v,
                   double t) const {
-    c[axis] += direction;
-    if (axis == 1 && (c[1] < 0 || c[1] >= grid.count(1))) {
-      const double sign = c[1] < 0 ? -1.0 : 1.0;  // +1: left through the top face
-      c[1] = c[1] < 0 ? grid.count(1) - 1 : 0;
+    const int target = c[axis] + direction;
+    if (axis == 1 && (target < 0 || target >= grid.count(1))) {
+      const double sign = target < 0 ? -1.0 : 1.0;  // +1: left through the top face
+      c[1] = target < 0 ? grid.count(1) - 1 : 0;
       x[1] -= sign * box_[1];
       x[0] -= sign * offset(t);
       x[0] -= box_[0] * std::floor(x[0] / box_[0]);
@@ -139,13 +139,7 @@ class LeesEdwardsBoundary {
       c[0] = grid.coords_of(x)[0];
       return;
     }
-    if (c[axis] < 0) {
-      c[axis] = grid.count(axis) - 1;
-      x[axis] += box_[axis];
-    } else if (c[axis] >= grid.count(axis)) {
-      c[axis] = 0;
-      x[axis] -= box_[axis];
-    }
+    cross_periodic_face<D>(grid, c, axis, direction, x, box_);
   }
 
   ExitPrediction wall_delay(const Vec<D>&, const Vec<D>&, const Vec<D>&) const { return {}; }

@@ -22,6 +22,21 @@ inline double minimum_image(double r, double length) {
   return r > half ? r - length : (r < -half ? r + length : r);
 }
 
+/// Moves cell coordinate `axis` of c by `direction` (±1) and, where that leaves the grid, wraps it
+/// and the position to the opposite face: the periodic part of every boundary's cross_face.
+template <int D>
+void cross_periodic_face(const CellGrid<D>& grid, typename CellGrid<D>::Coords& c, int axis, int direction,
+                         Vec<D>& x, const Vec<D>& box) {
+  c[axis] += direction;
+  if (c[axis] < 0) {
+    c[axis] = grid.count(axis) - 1;
+    x[axis] += box[axis];
+  } else if (c[axis] >= grid.count(axis)) {
+    c[axis] = 0;
+    x[axis] -= box[axis];
+  }
+}
+
 template <int D>
 class PeriodicBoundary {
  public:
@@ -75,14 +90,7 @@ class PeriodicBoundary {
   /// Particle crosses the face of its cell along `axis` in direction `direction` (±1).
   void cross_face(const CellGrid<D>& grid, Coords& c, int axis, int direction, Vec<D>& x, Vec<D>& /*v*/,
                   double /*t*/) const {
-    c[axis] += direction;
-    if (c[axis] < 0) {
-      c[axis] = grid.count(axis) - 1;
-      x[axis] += box_[axis];
-    } else if (c[axis] >= grid.count(axis)) {
-      c[axis] = 0;
-      x[axis] -= box_[axis];
-    }
+    cross_periodic_face<D>(grid, c, axis, direction, x, box_);
   }
 
   ExitPrediction wall_delay(const Vec<D>& /*x*/, const Vec<D>& /*v*/, const Vec<D>& /*acceleration*/) const {

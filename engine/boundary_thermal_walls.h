@@ -92,14 +92,7 @@ class ThermalWallBoundary {
       c[0] = std::min(std::max(c[0] + direction, 0), grid.count(0) - 1);
       return;
     }
-    c[axis] += direction;
-    if (c[axis] < 0) {
-      c[axis] = grid.count(axis) - 1;
-      x[axis] += box_[axis];
-    } else if (c[axis] >= grid.count(axis)) {
-      c[axis] = 0;
-      x[axis] -= box_[axis];
-    }
+    cross_periodic_face<D>(grid, c, axis, direction, x, box_);
   }
 
   /// Contact with a wall: the centre reaches σ/2 from it (direction −1: cold wall, +1: hot wall).
