@@ -2,6 +2,8 @@
 // grainflow run --resume RUN.h5 [--quiet]   (continues from RUN.h5.checkpoint)
 #include <boost/program_options.hpp>
 #include <cstdio>
+#include <unistd.h>
+
 #include <filesystem>
 #include <iostream>
 
@@ -90,6 +92,14 @@ int command_run(const std::vector<std::string>& args) {
   options.progress = !vm.count("quiet");
   const std::string output = options.output.empty() ? config.file : options.output;
   const bool existed = std::filesystem::exists(output);
+  {  // fail before preparing the state (seconds at N = 10^5), not after
+    const std::filesystem::path parent = std::filesystem::absolute(output).parent_path();
+    if (!std::filesystem::is_directory(parent) || access(parent.c_str(), W_OK) != 0) {
+      report_error("output.file = '" + output + "': the directory '" + parent.string() +
+                   "' does not exist or is not writable");
+      return exit_bad_input;
+    }
+  }
   try {
     const RunSummary s = execute_run(config, options);
     std::printf("%s: τ = %.2f collisions per particle, t = %.6g, T = %.6g, %.3g collisions/s (%.1f s; preparation %.1f s)\n",
