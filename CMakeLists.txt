@@ -23,7 +23,10 @@ target_compile_features(grainflow_options INTERFACE cxx_std_17)
 target_compile_options(grainflow_options INTERFACE -Wall -Wextra -Wpedantic
   $<$<BOOL:${GRAINFLOW_WERROR}>:-Werror>)
 if(GRAINFLOW_SANITIZE)
-  target_compile_options(grainflow_options INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer)
+  # GCC 12's ASan instrumentation makes -Wmaybe-uninitialized fire inside libstdc++ (<regex>,
+  # std::function) in Catch2's main: a known false positive, so that one warning is off here only.
+  target_compile_options(grainflow_options INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer
+    $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)
   target_link_options(grainflow_options INTERFACE -fsanitize=address,undefined)
 endif()
 target_compile_definitions(grainflow_options INTERFACE
