@@ -42,7 +42,7 @@ Handle open_file_read(const std::string& path) {
   QuietErrors quiet;
   if (H5Fis_hdf5(path.c_str()) <= 0)
     throw Error("'" + path + "' is not a readable HDF5 file (missing, empty, truncated or another format)");
-  return Handle(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose, "open '" + path + "'");
+  return Handle(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose, "open '" + path + "' (truncated or damaged, or locked by a program still writing it)");
 }
 
 Handle open_file_write(const std::string& path) {
