@@ -1,5 +1,6 @@
 #include "reproduce/extract_output.h"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -249,6 +250,10 @@ ExtractOutputs write_extract_outputs(const std::vector<PointResult>& points, con
     panel.y = {def.ylabel, render::AxisScale::linear, std::nullopt, std::nullopt};
     std::size_t ci = 0;
     bool any = false;
+    // The y range follows kinetic theory and the usable (clean, caution) points; unreliable points
+    // far outside it (µ* of a gas packed against a wall reached 300 ± 200) are left off scale.
+    double y_low = 0.0, y_high = 0.0;
+    std::vector<double> unreliable_values;
     for (double ev : es) {
       std::vector<double> grid, gd, lun;
       for (double x = 0.02; x <= 0.4501; x += 0.01) {
@@ -261,6 +266,10 @@ ExtractOutputs write_extract_outputs(const std::vector<PointResult>& points, con
         lun.push_back(96.0 * analysis::lun_functions(x, ev).shear_stress / (5.0 * std::sqrt(M_PI)));
       }
       if (!(def.reference == 0 && ev >= 1.0)) {
+        for (double v : gd) {
+          y_low = std::min(y_low, v);
+          y_high = std::max(y_high, v);
+        }
         auto line = line_series("GD99 e = " + format(ev, 3), grid, gd, colour(ci));
         line.line_style = render::LineStyle::dashed;
         panel.series.push_back(line);
@@ -279,6 +288,12 @@ ExtractOutputs write_extract_outputs(const std::vector<PointResult>& points, con
           x.push_back(m->packing_fraction);
           y.push_back(m->value);
           err.push_back(m->standard_error);
+          if (code < 2) {
+            y_low = std::min(y_low, m->value - m->standard_error);
+            y_high = std::max(y_high, m->value + m->standard_error);
+          } else {
+            unreliable_values.push_back(m->value);
+          }
         }
         if (x.empty()) continue;
         any = true;
@@ -302,6 +317,14 @@ ExtractOutputs write_extract_outputs(const std::vector<PointResult>& points, con
       fverdict.push_back(verdict_code(*m));
     }
     panel.legend_position = render::LegendPosition::top_left;
+    if (y_high > y_low) {
+      const double span = y_high - y_low;
+      panel.y.min = y_low < 0.0 ? y_low - 0.1 * span : 0.0;
+      panel.y.max = y_high + 0.3 * span;  // room for the legend
+      const auto off = std::count_if(unreliable_values.begin(), unreliable_values.end(),
+                                     [&](double v) { return v < *panel.y.min || v > *panel.y.max; });
+      if (off > 0) panel.title += " (" + std::to_string(off) + " unreliable off scale)";
+    }
     if (!any) panel.title += " — not measured";
     chart.panels.push_back(panel);
   }
