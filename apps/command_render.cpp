@@ -74,7 +74,7 @@ std::pair<double, double> parse_range(const std::string& text) {
   return {lo, hi};
 }
 
-std::string frame_name(std::size_t k) {
+[[maybe_unused]] std::string frame_name(std::size_t k) {  // unused without the renderer
   char buffer[32];
   std::snprintf(buffer, sizeof buffer, "frame_%04zu", k);
   return buffer;
