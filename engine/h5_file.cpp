@@ -8,6 +8,24 @@
 
 namespace grainflow::h5 {
 
+namespace {
+/// Upper bound on the values one read may return (2^31 doubles = 16 GiB): a damaged header must not
+/// make a reader allocate by its word.
+constexpr hsize_t max_elements = hsize_t{1} << 31;
+
+/// A stored number type must be one of the standard IEEE floats / two's-complement integers:
+/// libhdf5 1.10.8 converts a damaged float layout (say, an exponent field at bit 63) by writing
+/// past its buffers, so such a type is refused before any data is read (found by fuzzing).
+bool is_standard_number_type(hid_t type) {
+  static const hid_t standard[] = {H5T_IEEE_F64LE, H5T_IEEE_F64BE, H5T_IEEE_F32LE, H5T_IEEE_F32BE,
+                                   H5T_STD_I64LE,  H5T_STD_I64BE,  H5T_STD_I32LE,  H5T_STD_I32BE,
+                                   H5T_STD_U64LE,  H5T_STD_U64BE,  H5T_STD_U32LE,  H5T_STD_U32BE};
+  for (hid_t t : standard)
+    if (H5Tequal(type, t) > 0) return true;
+  return false;
+}
+}  // namespace
+
 Handle::Handle(hid_t id, Closer closer, const std::string& what) : id_(id), closer_(closer) {
   if (id_ < 0) throw Error("HDF5: cannot " + what);
 }
@@ -256,7 +274,10 @@ std::vector<T> read_all(hid_t parent, const std::string& name, hid_t memtype, H5
   Handle set(H5Dopen2(parent, name.c_str(), H5P_DEFAULT), H5Dclose, "open dataset " + name);
   Handle type(H5Dget_type(set.id()), H5Tclose, "get type");
   if (H5Tget_class(type.id()) != expected) throw Error("dataset '" + name + "' has the wrong element type");
+  if (!is_standard_number_type(type.id()))
+    throw Error("dataset '" + name + "' has a non-standard number layout (file damaged?)");
   const hsize_t count = std::accumulate(dims.begin(), dims.end(), hsize_t{1}, std::multiplies<hsize_t>());
+  if (count > max_elements) throw Error("dataset '" + name + "' claims " + std::to_string(count) + " values (damaged?)");
   std::vector<T> out(count);
   if (count > 0 && H5Dread(set.id(), memtype, H5S_ALL, H5S_ALL, H5P_DEFAULT, out.data()) < 0)
     throw Error("cannot read dataset '" + name + "' (file damaged or truncated?)");
@@ -279,12 +300,15 @@ std::vector<double> read_double_row(hid_t parent, const std::string& name, hsize
   Handle set(H5Dopen2(parent, name.c_str(), H5P_DEFAULT), H5Dclose, "open dataset " + name);
   Handle type(H5Dget_type(set.id()), H5Tclose, "get type");
   if (H5Tget_class(type.id()) != H5T_FLOAT) throw Error("dataset '" + name + "' is not floating point");
+  if (!is_standard_number_type(type.id()))
+    throw Error("dataset '" + name + "' has a non-standard number layout (file damaged?)");
   Handle file_space(H5Dget_space(set.id()), H5Sclose, "get dataspace");
   std::vector<hsize_t> start(dims.size(), 0), count = dims;
   start[0] = row;
   count[0] = 1;
   H5Sselect_hyperslab(file_space.id(), H5S_SELECT_SET, start.data(), nullptr, count.data(), nullptr);
   const hsize_t n = std::accumulate(count.begin(), count.end(), hsize_t{1}, std::multiplies<hsize_t>());
+  if (n > max_elements) throw Error("dataset '" + name + "' claims " + std::to_string(n) + " values per row (damaged?)");
   Handle mem_space(H5Screate_simple(1, &n, nullptr), H5Sclose, "make dataspace");
   std::vector<double> out(n);
   if (H5Dread(set.id(), H5T_NATIVE_DOUBLE, mem_space.id(), file_space.id(), H5P_DEFAULT, out.data()) < 0)

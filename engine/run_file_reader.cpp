@@ -85,6 +85,17 @@ Frame RunFileReader::frame(std::size_t k) const {
     f.geometry = config_.geometry == Geometry::hcs     ? FrameGeometry::periodic
                  : config_.geometry == Geometry::shear ? FrameGeometry::lees_edwards
                                                        : FrameGeometry::walls_x;
+    // Every per-frame dataset must have the shape the configuration implies before anything is read:
+    // a damaged file must not make the reader allocate or copy by its word.
+    const hsize_t count = particles_, dims = static_cast<hsize_t>(dimension_);
+    for (const auto& [name, tail] :
+         {std::pair{std::string(run_file::velocity) + "/value", std::vector<hsize_t>{count, dims}},
+          std::pair{std::string(run_file::box_edges) + "/value", std::vector<hsize_t>{dims, dims}}}) {
+      const auto shape = h5::dataset_shape(file_.id(), name);
+      if (shape.size() != tail.size() + 1 || shape[0] < frames_ || !std::equal(tail.begin(), tail.end(), shape.begin() + 1))
+        throw RunFileError("'" + path_ + "': " + name + " has the wrong shape for N = " + std::to_string(particles_) +
+                           ", D = " + std::to_string(dimension_) + " (file damaged?)");
+    }
     f.positions = h5::read_double_row(file_.id(), std::string(run_file::position) + "/value", k);
     f.velocities = h5::read_double_row(file_.id(), std::string(run_file::velocity) + "/value", k);
     const auto edges = h5::read_double_row(file_.id(), std::string(run_file::box_edges) + "/value", k);
