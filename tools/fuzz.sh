@@ -9,6 +9,7 @@
 # Packages (Debian 12): clang-14 libclang-rt-14-dev (libFuzzer and the sanitizer runtimes).
 set -euo pipefail
 here="$(cd "$(dirname "$0")/.." && pwd)"
+export CCACHE_BASEDIR="$here"  # ccache hits across clones
 seconds="${1:-60}"
 shift || true
 targets=("$@")

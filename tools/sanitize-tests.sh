@@ -7,6 +7,7 @@
 # Environment: GRAINFLOW_SANITIZE_DIR (default ./build-sanitize), GRAINFLOW_JOBS (default 2).
 set -euo pipefail
 here="$(cd "$(dirname "$0")/.." && pwd)"
+export CCACHE_BASEDIR="$here"  # ccache hits across clones
 build="${GRAINFLOW_SANITIZE_DIR:-$here/build-sanitize}"
 jobs="${GRAINFLOW_JOBS:-2}"
 mkdir -p "$build"
