@@ -46,8 +46,8 @@ ProfileAnalysis analyze_profiles(const RunFileReader& run, const analysis::Condu
   s.add("external_force", c.external_force, "T_ref/sigma", "F_x per particle");
 
   const std::string heat_unit = run_file::strips::heat_flux_unit;
-  if (run.has_observable("wall_heat_flux")) {
-    const ObservableSeries q = run.observable("wall_heat_flux");
+  if (run.has_observable(run_file::observable::wall_heat_flux)) {
+    const ObservableSeries q = run.observable(run_file::observable::wall_heat_flux);
     if (q.components == 2 && q.rows() > 2 * block_count + 1) {
       std::vector<double> cold, hot;
       for (std::size_t r = 1; r < q.rows(); ++r) {  // row 0 closes an empty interval

@@ -171,7 +171,7 @@ RunSummary run_system(const RunConfig& cfg, const RunOptions& opt, Boundary boun
   writer.declare_observable(ob::tc_elastic_fraction, {}, run_file::dimensionless);
   namespace st = run_file::strips;
   if (has_walls) {
-    writer.declare_observable("wall_heat_flux", {2}, st::heat_flux_unit);
+    writer.declare_observable(ob::wall_heat_flux, {2}, st::heat_flux_unit);
     const hsize_t ns = static_cast<hsize_t>(strip_count), np = ns + 1;
     writer.declare_observable(st::number_density, {ns}, st::density_unit);
     writer.declare_observable(st::temperature, {ns}, run_file::energy_unit);
@@ -223,7 +223,7 @@ RunSummary run_system(const RunConfig& cfg, const RunOptions& opt, Boundary boun
     last_coll = s.collisions;
     if (has_walls) {
       const auto q = walls.close_interval(s, wall_area);
-      row["wall_heat_flux"] = {q[0], q[1]};
+      row[ob::wall_heat_flux] = {q[0], q[1]};
       auto prof = strips.close_interval(s);
       row[st::number_density] = std::move(prof.number_density);
       row[st::temperature] = std::move(prof.temperature);

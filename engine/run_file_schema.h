@@ -43,6 +43,7 @@ inline constexpr const char* pressure_tensor = "pressure_tensor";               
 inline constexpr const char* energy_dissipated = "energy_dissipated";              ///< cumulative collisional loss
 inline constexpr const char* dissipation_rate = "dissipation_rate";                ///< Γ over the interval, per volume
 inline constexpr const char* tc_elastic_fraction = "tc_elastic_fraction";          ///< TC-elastic collisions / all, per interval
+inline constexpr const char* wall_heat_flux = "wall_heat_flux";  ///< conduction: energy per area and time given by wall 0, wall 1
 }  // namespace observable
 
 /// Conduction strip profiles (engine/observe_strips.h), one row per sample interval. Strips are

@@ -59,7 +59,7 @@ inline void run_file_input(const std::uint8_t* data, std::size_t size) {
     namespace st = run_file::strips;
     for (const char* name : {ob::collisions_per_particle, ob::temperature, ob::kinetic_energy, ob::velocity_kurtosis,
                              ob::pressure_tensor, ob::energy_dissipated, ob::dissipation_rate, ob::tc_elastic_fraction,
-                             st::number_density, st::heat_flux_kinetic, "wall_heat_flux"}) {
+                             st::number_density, st::heat_flux_kinetic, run_file::observable::wall_heat_flux}) {
       if (!reader.has_observable(name)) continue;
       try {
         const ObservableSeries s = reader.observable(name);
