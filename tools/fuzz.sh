@@ -36,7 +36,9 @@ for t in "${targets[@]}"; do
   log="$build/fuzz_$t.log"
   echo "fuzz: $t for $seconds s (log $log)"
   set +e
-  "$build/fuzz/grainflow_fuzz_$t" "$corpus" "$here/fuzz/corpus/$t" "$here/fuzz/regressions/$t" "${dict[@]}" \
+  seeds=()  # committed seed directories that exist (git keeps no empty directory)
+  for d in "$here/fuzz/corpus/$t" "$here/fuzz/regressions/$t"; do [ -d "$d" ] && seeds+=("$d"); done
+  "$build/fuzz/grainflow_fuzz_$t" "$corpus" "${seeds[@]}" "${dict[@]}" \
     -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -max_len=200000 -print_final_stats=1 \
     -artifact_prefix="$artifacts/" > "$log" 2>&1
   rc=$?
