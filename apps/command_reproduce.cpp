@@ -127,6 +127,8 @@ int command_reproduce(const std::vector<std::string>& args) {
       result.checks.push_back({"figure made", false, e.what()});
     }
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    if (vm.count("no-run"))
+      result.notes.push_back("runs taken from the cache (--no-run): wall_seconds counts making the figure only");
     write_provenance(out + "/" + chosen[k]->name + ".provenance.json", chosen[k]->name, quality, per_figure[k], result,
                      seconds + runs.wall_seconds / static_cast<double>(chosen.size()));
     std::printf("%s  %s\n", chosen[k]->name.c_str(), chosen[k]->title.c_str());
