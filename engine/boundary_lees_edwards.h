@@ -109,19 +109,7 @@ class LeesEdwardsBoundary {
     if (c[1] < 1 || c[1] > ny - 2 || old_y < 1 || old_y > ny - 2) return false;
     Coords n = c;
     n[axis] = wrap_cell(c[axis] + direction, grid.count(axis));
-    const int a = axis == 0 ? 1 : 0, b = axis == D - 1 ? D - 2 : D - 1;  // the axes across the layer
-    for (int da = -1; da <= 1; ++da) {
-      n[a] = wrap_cell(c[a] + da, grid.count(a));
-      if constexpr (D == 3) {
-        for (int db = -1; db <= 1; ++db) {
-          n[b] = wrap_cell(c[b] + db, grid.count(b));
-          visit(grid.linear(n));
-        }
-      } else {
-        (void)b;
-        visit(grid.linear(n));
-      }
-    }
+    for_each_layer_cell<D>(grid, c, n, axis, false, visit);
     return true;
   }
 

@@ -37,6 +37,32 @@ void cross_periodic_face(const CellGrid<D>& grid, typename CellGrid<D>::Coords& 
   }
 }
 
+/// Visits the cells of the entered layer: n holds the entered coordinate along `axis`; the other
+/// axes take c ± 1 (wrapped; with `walls_along_x`, axis 0 is clipped to the grid instead). The
+/// twin of the periodic stride walk for boundaries whose neighbourhood is not fully periodic.
+template <int D, class F>
+void for_each_layer_cell(const CellGrid<D>& grid, const typename CellGrid<D>::Coords& c,
+                         typename CellGrid<D>::Coords n, int axis, bool walls_along_x, F&& visit) {
+  const int a = axis == 0 ? 1 : 0, b = axis == D - 1 ? D - 2 : D - 1;  // the axes across the layer
+  for (int da = -1; da <= 1; ++da) {
+    if (a == 0 && walls_along_x) {
+      n[0] = c[0] + da;
+      if (n[0] < 0 || n[0] >= grid.count(0)) continue;
+    } else {
+      n[a] = wrap_cell(c[a] + da, grid.count(a));
+    }
+    if constexpr (D == 3) {
+      for (int db = -1; db <= 1; ++db) {
+        n[b] = wrap_cell(c[b] + db, grid.count(b));
+        visit(grid.linear(n));
+      }
+    } else {
+      (void)b;
+      visit(grid.linear(n));
+    }
+  }
+}
+
 template <int D>
 class PeriodicBoundary {
  public:

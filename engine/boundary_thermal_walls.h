@@ -68,21 +68,8 @@ class ThermalWallBoundary {
                              F&& visit) const {
     Coords n = c;
     n[axis] = axis == 0 ? c[0] + direction : wrap_cell(c[axis] + direction, grid.count(axis));
-    if (n[0] < 0 || n[0] >= grid.count(0)) return true;
-    const int a = axis == 0 ? 1 : 0, b = axis == D - 1 ? D - 2 : D - 1;  // the axes across the layer
-    for (int da = -1; da <= 1; ++da) {
-      n[a] = a == 0 ? c[0] + da : wrap_cell(c[a] + da, grid.count(a));
-      if (a == 0 && (n[0] < 0 || n[0] >= grid.count(0))) continue;
-      if constexpr (D == 3) {
-        for (int db = -1; db <= 1; ++db) {
-          n[b] = wrap_cell(c[b] + db, grid.count(b));
-          visit(grid.linear(n));
-        }
-      } else {
-        (void)b;
-        visit(grid.linear(n));
-      }
-    }
+    if (n[0] < 0 || n[0] >= grid.count(0)) return true;  // the layer lies beyond a wall
+    for_each_layer_cell<D>(grid, c, n, axis, true, visit);
     return true;
   }
 
