@@ -118,8 +118,8 @@ bool load_state(const System& s, ParticleStore<D>& p) {
   if (!in || n != s.n) return false;
   p.resize(s.n);
   for (std::size_t i = 0; i < s.n; ++i) {
-    in.read(reinterpret_cast<char*>(p.position[i].data()), sizeof(double) * D);
-    in.read(reinterpret_cast<char*>(p.velocity[i].data()), sizeof(double) * D);
+    in.read(reinterpret_cast<char*>(p.position(i).data()), sizeof(double) * D);
+    in.read(reinterpret_cast<char*>(p.velocity(i).data()), sizeof(double) * D);
   }
   return static_cast<bool>(in);
 }
@@ -142,8 +142,8 @@ bool ensure_state(const System& s) {
     const std::uint64_t n = s.n;
     out.write(reinterpret_cast<const char*>(&n), sizeof n);
     for (std::size_t i = 0; i < s.n; ++i) {
-      out.write(reinterpret_cast<const char*>(p.position[i].data()), sizeof(double) * D);
-      out.write(reinterpret_cast<const char*>(p.velocity[i].data()), sizeof(double) * D);
+      out.write(reinterpret_cast<const char*>(p.position(i).data()), sizeof(double) * D);
+      out.write(reinterpret_cast<const char*>(p.velocity(i).data()), sizeof(double) * D);
     }
     out.close();
     _exit(out && std::rename(tmp.c_str(), cache_file(s).c_str()) == 0 ? 0 : 1);
@@ -155,7 +155,7 @@ bool ensure_state(const System& s) {
 
 double kinetic_energy(const ParticleStore<D>& p) {
   double k = 0.0;
-  for (const auto& v : p.velocity) k += 0.5 * v.squaredNorm();
+  for (const auto& rec : p.records) k += 0.5 * rec.velocity.squaredNorm();
   return k;
 }
 
@@ -170,7 +170,7 @@ Measurement measure(const System& s, double collisions, const std::function<void
   }
   const Vec<D> box = box_for(s);
   // The prepared labels are random; relabel along a space-filling curve as a run would at t = 0.
-  if (sort_spatially) p.permute(spatial_order<D>(p.position, box, 1.0));
+  if (sort_spatially) p.permute(spatial_order<D>(p.positions(), box, 1.0));
   const auto target = static_cast<std::uint64_t>(collisions);
   SimulationSettings<D> settings;
   settings.rule.restitution = s.restitution;
@@ -181,7 +181,7 @@ Measurement measure(const System& s, double collisions, const std::function<void
       Kinematics<D> kin;
       kin.shear_rate = 1.0;
       kin.shear_centre = 0.5 * box[1];
-      for (std::size_t i = 0; i < p.size(); ++i) p.velocity[i] += kin.streaming_velocity(p.position[i]);
+      for (std::size_t i = 0; i < p.size(); ++i) p.velocity(i) += kin.streaming_velocity(p.position(i));
       ready();
       const double t0 = monotonic_seconds();
       Simulation<D, LeesEdwardsBoundary<D>> sim(LeesEdwardsBoundary<D>(box, kin.shear_rate), std::move(p), settings);
@@ -215,7 +215,7 @@ Measurement measure(const System& s, double collisions, const std::function<void
       ready();
       m.start_clock = monotonic_seconds();
       while (done < collisions) {
-        for (std::size_t i = 0; i < p.size(); ++i) p.local_time[i] = 0.0;
+        for (std::size_t i = 0; i < p.size(); ++i) p.local_time(i) = 0.0;
         set_temperature<D>(p, 1.0, 1.0, [](const Vec<D>&) { return Vec<D>::Zero().eval(); });
         const double k0 = kinetic_energy(p);
         const double t0 = monotonic_seconds();

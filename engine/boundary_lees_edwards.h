@@ -68,31 +68,44 @@ class LeesEdwardsBoundary {
     for (int k = 2; k < D; ++k) r[k] = minimum_image(r[k], box_[k]);
   }
 
+  /// Visits c's neighbour cells as visit(cell, shift, shift_vx), as PeriodicBoundary does; across
+  /// the y faces the images are displaced by ±δ(t) along x and move with ±γ̇ L_y (the pair images
+  /// of `pair`), and 5 cells of the opposite layer are visited instead of 3.
   template <class F>
   void for_each_neighbour_cell(const CellGrid<D>& grid, const Coords& c, double t, F&& visit) const {
     const int nx = grid.count(0), ny = grid.count(1);
     const double w = grid.width(0);
     Coords n = c;
+    Vec<D> shift = Vec<D>::Zero();
     for (int dy = -1; dy <= 1; ++dy) {
       const int cy = c[1] + dy;
       int first_x = c[0] - 1, cells_x = 3;
+      double base_x = 0.0, shift_vx = 0.0;
       if (cy >= ny) {  // image above: bottom-layer particles appear at x + δ
-        first_x = static_cast<int>(std::floor(((c[0] - 1) * w - offset(t)) / w)) - 1;
+        base_x = offset(t);
+        first_x = static_cast<int>(std::floor(((c[0] - 1) * w - base_x) / w)) - 1;
         cells_x = 5;
+        shift_vx = shear_rate_ * box_[1];
       } else if (cy < 0) {  // image below: top-layer particles appear at x − δ
-        first_x = static_cast<int>(std::floor(((c[0] - 1) * w + offset(t)) / w));
+        base_x = -offset(t);
+        first_x = static_cast<int>(std::floor(((c[0] - 1) * w - base_x) / w));
         cells_x = 5;
+        shift_vx = -shear_rate_ * box_[1];
       }
       n[1] = wrap_cell(cy, ny);
+      shift[1] = periodic_shift(cy, ny, box_[1]);
       for (int q = 0; q < cells_x; ++q) {
-        n[0] = ((first_x + q) % nx + nx) % nx;
+        const int raw = first_x + q;
+        n[0] = (raw % nx + nx) % nx;
+        shift[0] = base_x + static_cast<double>((raw - n[0]) / nx) * box_[0];  // whole periods of L_x
         if constexpr (D == 3) {
           for (int dz = -1; dz <= 1; ++dz) {
             n[2] = wrap_cell(c[2] + dz, grid.count(2));
-            visit(grid.linear(n));
+            shift[2] = periodic_shift(c[2] + dz, grid.count(2), box_[2]);
+            visit(grid.linear(n), shift, shift_vx);
           }
         } else {
-          visit(grid.linear(n));
+          visit(grid.linear(n), shift, shift_vx);
         }
       }
     }
@@ -107,9 +120,7 @@ class LeesEdwardsBoundary {
     const int ny = grid.count(1);
     const int old_y = axis == 1 ? c[1] - direction : c[1];
     if (c[1] < 1 || c[1] > ny - 2 || old_y < 1 || old_y > ny - 2) return false;
-    Coords n = c;
-    n[axis] = wrap_cell(c[axis] + direction, grid.count(axis));
-    for_each_layer_cell<D>(grid, c, n, axis, false, visit);
+    for_each_layer_cell<D>(grid, c, axis, direction, false, box_, visit);
     return true;
   }
 

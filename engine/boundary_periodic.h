@@ -37,28 +37,42 @@ void cross_periodic_face(const CellGrid<D>& grid, typename CellGrid<D>::Coords& 
   }
 }
 
-/// Visits the cells of the entered layer: n holds the entered coordinate along `axis`; the other
-/// axes take c ± 1 (wrapped; with `walls_along_x`, axis 0 is clipped to the grid instead). The
-/// twin of the periodic stride walk for boundaries whose neighbourhood is not fully periodic.
+/// Image shift of a neighbour cell along a periodic axis: the cell at raw coordinate `raw` (before
+/// wrapping into [0, n)) holds particles whose image next to the scanning cell is x + shift.
+inline double periodic_shift(int raw, int n, double length) { return raw < 0 ? -length : (raw >= n ? length : 0.0); }
+
+/// Visits the cells of the layer entered after crossing into cell c along `axis` in `direction`
+/// with their image shifts (see for_each_neighbour_cell): the entered coordinate c[axis] +
+/// direction; the other axes take c ± 1 (wrapped; with `walls_along_x`, axis 0 is clipped to the
+/// grid instead and has no images). Shared by every boundary whose entered layer is a plain slab.
 template <int D, class F>
-void for_each_layer_cell(const CellGrid<D>& grid, const typename CellGrid<D>::Coords& c,
-                         typename CellGrid<D>::Coords n, int axis, bool walls_along_x, F&& visit) {
+void for_each_layer_cell(const CellGrid<D>& grid, const typename CellGrid<D>::Coords& c, int axis, int direction,
+                         bool walls_along_x, const Vec<D>& box, F&& visit) {
+  typename CellGrid<D>::Coords n{};
+  Vec<D> shift = Vec<D>::Zero();
+  const int entered = c[axis] + direction;
+  n[axis] = wrap_cell(entered, grid.count(axis));
+  if (!(axis == 0 && walls_along_x)) shift[axis] = periodic_shift(entered, grid.count(axis), box[axis]);
   const int a = axis == 0 ? 1 : 0, b = axis == D - 1 ? D - 2 : D - 1;  // the axes across the layer
   for (int da = -1; da <= 1; ++da) {
+    const int ra = c[a] + da;
     if (a == 0 && walls_along_x) {
-      n[0] = c[0] + da;
-      if (n[0] < 0 || n[0] >= grid.count(0)) continue;
+      if (ra < 0 || ra >= grid.count(0)) continue;
+      n[0] = ra;
     } else {
-      n[a] = wrap_cell(c[a] + da, grid.count(a));
+      n[a] = wrap_cell(ra, grid.count(a));
+      shift[a] = periodic_shift(ra, grid.count(a), box[a]);
     }
     if constexpr (D == 3) {
       for (int db = -1; db <= 1; ++db) {
-        n[b] = wrap_cell(c[b] + db, grid.count(b));
-        visit(grid.linear(n));
+        const int rb = c[b] + db;
+        n[b] = wrap_cell(rb, grid.count(b));
+        shift[b] = periodic_shift(rb, grid.count(b), box[b]);
+        visit(grid.linear(n), shift, 0.0);
       }
     } else {
       (void)b;
-      visit(grid.linear(n));
+      visit(grid.linear(n), shift, 0.0);
     }
   }
 }
@@ -87,29 +101,49 @@ class PeriodicBoundary {
     v = vi - vj;
   }
 
+  /// Visits the 3^D neighbour cells of c, axis 0 outermost, each as visit(cell, shift, shift_vx):
+  /// the particles of `cell` have their image next to c at x + shift, moving with v + shift_vx ê_x
+  /// (0 here; Lees–Edwards images move). One image per cell instead of a minimum image per pair:
+  /// with ≥ 3 cells per axis the two agree for every pair close enough to touch.
   template <class F>
   void for_each_neighbour_cell(const CellGrid<D>& grid, const Coords& c, double /*t*/, F&& visit) const {
-    // Each axis contributes wrapped coordinate × stride to the linear index (CellGrid::linear),
-    // computed once per axis rather than once per cell: this walk runs for every prediction.
+    // Each axis contributes wrapped coordinate × stride to the linear index (CellGrid::linear) and
+    // one shift component, computed once per axis rather than once per cell.
     std::array<std::array<std::int32_t, 3>, D> part{};
+    std::array<std::array<double, 3>, D> shift{};
     std::int32_t stride = 1;
     for (int k = 0; k < D; ++k) {
-      for (int d = -1; d <= 1; ++d) part[k][d + 1] = wrap_cell(c[k] + d, grid.count(k)) * stride;
+      for (int d = -1; d <= 1; ++d) {
+        part[k][d + 1] = wrap_cell(c[k] + d, grid.count(k)) * stride;
+        shift[k][d + 1] = periodic_shift(c[k] + d, grid.count(k), box_[k]);
+      }
       stride *= grid.count(k);
     }
-    for_each_offset_sum<0>(part, 0, visit);
+    Vec<D> s;
+    for (int a = 0; a < 3; ++a) {
+      s[0] = shift[0][a];
+      for (int b = 0; b < 3; ++b) {
+        s[1] = shift[1][b];
+        if constexpr (D == 3) {
+          for (int d = 0; d < 3; ++d) {
+            s[2] = shift[2][d];
+            visit(part[0][a] + part[1][b] + part[2][d], s, 0.0);
+          }
+        } else {
+          visit(part[0][a] + part[1][b], s, 0.0);
+        }
+      }
+    }
   }
 
   /// After a particle has entered cell c through a face along `axis` in `direction`: visits the
   /// cells that have just become neighbours, the far layer of c's neighbourhood (3^(D−1) cells),
-  /// and returns true. A boundary that cannot tell returns false and the caller scans every
-  /// neighbour cell.
+  /// as for_each_neighbour_cell does, and returns true. A boundary that cannot tell returns false
+  /// and the caller scans every neighbour cell.
   template <class F>
   bool for_each_entered_cell(const CellGrid<D>& grid, const Coords& c, int axis, int direction, double /*t*/,
                              F&& visit) const {
-    Coords n{};
-    n[axis] = wrap_cell(c[axis] + direction, grid.count(axis));
-    for_each_layer_offset<0>(grid, c, axis, n, visit);
+    for_each_layer_cell<D>(grid, c, axis, direction, false, box_, visit);
     return true;
   }
 
@@ -129,31 +163,6 @@ class PeriodicBoundary {
   Vec<D> streaming_velocity(const Vec<D>& /*x*/) const { return Vec<D>::Zero(); }
 
  private:
-  /// Visits the 3^D sums of one entry per axis, axis 0 outermost (the order of the old coordinate walk).
-  template <int K, class F>
-  static void for_each_offset_sum(const std::array<std::array<std::int32_t, 3>, D>& part, std::int32_t base,
-                                  F& visit) {
-    if constexpr (K == D) {
-      visit(base);
-    } else {
-      for (int d = 0; d < 3; ++d) for_each_offset_sum<K + 1>(part, base + part[K][d], visit);
-    }
-  }
-
-  template <int K, class F>
-  void for_each_layer_offset(const CellGrid<D>& grid, const Coords& c, int axis, Coords& n, F& visit) const {
-    if constexpr (K == D) {
-      visit(grid.linear(n));
-    } else if (K == axis) {
-      for_each_layer_offset<K + 1>(grid, c, axis, n, visit);
-    } else {
-      for (int d = -1; d <= 1; ++d) {
-        n[K] = wrap_cell(c[K] + d, grid.count(K));
-        for_each_layer_offset<K + 1>(grid, c, axis, n, visit);
-      }
-    }
-  }
-
   Vec<D> box_;
 };
 

@@ -41,21 +41,26 @@ class ThermalWallBoundary {
     v = vi - vj;
   }
 
+  /// Visits c's neighbour cells as visit(cell, shift, shift_vx), as PeriodicBoundary does; along x
+  /// there are no images (cells beyond the walls do not exist).
   template <class F>
   void for_each_neighbour_cell(const CellGrid<D>& grid, const Coords& c, double /*t*/, F&& visit) const {
     Coords n = c;
+    Vec<D> shift = Vec<D>::Zero();
     for (int dx = -1; dx <= 1; ++dx) {
       n[0] = c[0] + dx;
       if (n[0] < 0 || n[0] >= grid.count(0)) continue;
       for (int dy = -1; dy <= 1; ++dy) {
         n[1] = wrap_cell(c[1] + dy, grid.count(1));
+        shift[1] = periodic_shift(c[1] + dy, grid.count(1), box_[1]);
         if constexpr (D == 3) {
           for (int dz = -1; dz <= 1; ++dz) {
             n[2] = wrap_cell(c[2] + dz, grid.count(2));
-            visit(grid.linear(n));
+            shift[2] = periodic_shift(c[2] + dz, grid.count(2), box_[2]);
+            visit(grid.linear(n), shift, 0.0);
           }
         } else {
-          visit(grid.linear(n));
+          visit(grid.linear(n), shift, 0.0);
         }
       }
     }
@@ -66,10 +71,9 @@ class ThermalWallBoundary {
   template <class F>
   bool for_each_entered_cell(const CellGrid<D>& grid, const Coords& c, int axis, int direction, double /*t*/,
                              F&& visit) const {
-    Coords n = c;
-    n[axis] = axis == 0 ? c[0] + direction : wrap_cell(c[axis] + direction, grid.count(axis));
-    if (n[0] < 0 || n[0] >= grid.count(0)) return true;  // the layer lies beyond a wall
-    for_each_layer_cell<D>(grid, c, n, axis, true, visit);
+    if (axis == 0 && (c[0] + direction < 0 || c[0] + direction >= grid.count(0)))
+      return true;  // the layer lies beyond a wall
+    for_each_layer_cell<D>(grid, c, axis, direction, true, box_, visit);
     return true;
   }
 

@@ -85,14 +85,14 @@ bool try_random_insertion(std::size_t n, const Vec<D>& box, double sigma, Placem
       for (std::int32_t j = grid.first(cell); j != CellGrid<D>::none && !overlap; j = grid.next(j)) {
         double r2 = 0.0;
         for (int k = 0; k < D; ++k) {
-          const double r = separation_component<D>(x[k] - out.position[j][k], k, box, region);
+          const double r = separation_component<D>(x[k] - out.position(j)[k], k, box, region);
           r2 += r * r;
         }
         overlap = r2 < min2;
       }
     });
     if (overlap) continue;
-    out.position[placed] = x;
+    out.position(placed) = x;
     grid.insert(static_cast<std::int32_t>(placed), grid.linear(c));
     ++placed;
   }
@@ -191,7 +191,7 @@ bool place_on_lattice(std::size_t n, const Vec<D>& box, double sigma, PlacementR
       x[k] = (ck + basis[b][k] + 0.25) * a[k];
     }
     if (region.walls_along_x) x[0] += 0.5 * sigma;
-    out.position[p] = x;
+    out.position(p) = x;
   }
   return true;
 }
@@ -217,15 +217,15 @@ void set_temperature(ParticleStore<D>& p, double temperature, double mass,
                      const std::function<Vec<D>(const Vec<D>&)>& streaming_velocity) {
   const std::size_t n = p.size();
   Vec<D> mean = Vec<D>::Zero();
-  for (std::size_t i = 0; i < n; ++i) mean += p.velocity[i] - streaming_velocity(p.position[i]);
+  for (std::size_t i = 0; i < n; ++i) mean += p.velocity(i) - streaming_velocity(p.position(i));
   mean /= static_cast<double>(n);
   double c2 = 0.0;
-  for (std::size_t i = 0; i < n; ++i) c2 += (p.velocity[i] - streaming_velocity(p.position[i]) - mean).squaredNorm();
+  for (std::size_t i = 0; i < n; ++i) c2 += (p.velocity(i) - streaming_velocity(p.position(i)) - mean).squaredNorm();
   const double current = mass * c2 / (D * static_cast<double>(n));
   const double scale = current > 0.0 ? std::sqrt(temperature / current) : 0.0;
   for (std::size_t i = 0; i < n; ++i) {
-    const Vec<D> u = streaming_velocity(p.position[i]);
-    p.velocity[i] = u + (p.velocity[i] - u - mean) * scale;
+    const Vec<D> u = streaming_velocity(p.position(i));
+    p.velocity(i) = u + (p.velocity(i) - u - mean) * scale;
   }
 }
 
@@ -235,7 +235,7 @@ void assign_maxwellian_velocities(ParticleStore<D>& p, double temperature, doubl
   for (std::size_t i = 0; i < p.size(); ++i) {
     Vec<D> c;
     for (int k = 0; k < D; ++k) c[k] = rng.normal();
-    p.velocity[i] = streaming_velocity(p.position[i]) + c;
+    p.velocity(i) = streaming_velocity(p.position(i)) + c;
   }
   set_temperature<D>(p, temperature, mass, streaming_velocity);
 }
@@ -245,15 +245,15 @@ double minimum_separation(const ParticleStore<D>& p, const Vec<D>& box, Placemen
   const std::size_t n = p.size();
   if (n < 2) return never;
   CellGrid<D> grid(box, diameter, n);
-  for (std::size_t i = 0; i < n; ++i) grid.insert(static_cast<std::int32_t>(i), grid.linear(grid.coords_of(p.position[i])));
+  for (std::size_t i = 0; i < n; ++i) grid.insert(static_cast<std::int32_t>(i), grid.linear(grid.coords_of(p.position(i))));
   double best2 = never;
   for (std::size_t i = 0; i < n; ++i) {
-    for_each_nearby_cell<D>(grid, grid.coords_of(p.position[i]), region, [&](std::int32_t cell) {
+    for_each_nearby_cell<D>(grid, grid.coords_of(p.position(i)), region, [&](std::int32_t cell) {
       for (std::int32_t j = grid.first(cell); j != CellGrid<D>::none; j = grid.next(j)) {
         if (static_cast<std::size_t>(j) <= i) continue;
         double r2 = 0.0;
         for (int k = 0; k < D; ++k) {
-          const double r = separation_component<D>(p.position[i][k] - p.position[j][k], k, box, region);
+          const double r = separation_component<D>(p.position(i)[k] - p.position(j)[k], k, box, region);
           r2 += r * r;
         }
         best2 = std::min(best2, r2);

@@ -52,7 +52,7 @@ class PressureTensorObserver : public Observer<D> {
   /// Closes the interval at s.time (every particle advanced to it) and starts the next one.
   Interval close_interval(const SystemView<D>& s, double volume) {
     for (std::size_t i = 0; i < s.particles.size(); ++i)
-      flush(i, s.time, s.particles.position[i], s.particles.velocity[i]);
+      flush(i, s.time, s.particles.position(i), s.particles.velocity(i));
     Interval out;
     out.duration = s.time - start_;
     const double norm = out.duration > 0.0 ? 1.0 / (volume * out.duration) : 0.0;

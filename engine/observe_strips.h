@@ -86,7 +86,7 @@ class StripProfileObserver : public Observer<D> {
 
   Interval close_interval(const SystemView<D>& s) {
     for (std::size_t i = 0; i < s.particles.size(); ++i)
-      flush(i, s.time, s.particles.position[i], s.particles.velocity[i]);
+      flush(i, s.time, s.particles.position(i), s.particles.velocity(i));
     Interval out;
     out.duration = s.time - start_;
     const double dt = out.duration > 0.0 ? out.duration : 1.0;

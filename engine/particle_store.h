@@ -1,6 +1,11 @@
 #pragma once
-// Structure-of-arrays particle store with per-particle clocks ("delayed states"): a particle's
-// position is valid at its own time t_local and is advanced only when an event touches it.
+// Particle store with per-particle clocks ("delayed states"): a particle's position is valid at its
+// own time t_local and is advanced only when an event touches it.
+//
+// Layout: what a pair test reads of a neighbour (position, clock, velocity, counter) sits in one
+// record, 64 bytes in 3D — one cache line per neighbour instead of three for separate arrays
+// (bench/RESULTS.md: at N ≥ 10^5 the neighbour reads miss the cache). The TC clock, read only at
+// collisions, stays in its own array.
 #include <cstdint>
 #include <vector>
 
@@ -9,15 +14,44 @@
 namespace grainflow {
 
 template <int D>
-struct ParticleStore {
-  std::vector<Vec<D>> position;        ///< r_i at t_local[i], in σ
-  std::vector<Vec<D>> velocity;        ///< v_i (lab frame) at t_local[i]
-  std::vector<double> local_time;      ///< t_local[i]: the time at which position/velocity hold
-  std::vector<std::uint32_t> counter;  ///< bumped on every velocity change; invalidates stale events
-  std::vector<double> last_collision;  ///< time of i's last collision (TC model), −∞ before the first
-  std::vector<std::int32_t> cell;      ///< linear index of i's cell in the grid
+struct alignas(D == 3 ? 64 : 16) ParticleRecord {
+  Vec<D> position = Vec<D>::Zero();  ///< r_i at local_time, in σ
+  double local_time = 0.0;           ///< the time at which position/velocity hold
+  Vec<D> velocity = Vec<D>::Zero();  ///< v_i (lab frame) at local_time
+  std::uint32_t counter = 0;         ///< bumped on every velocity change; invalidates stale events
+  std::int32_t cell = -1;            ///< linear index of i's cell in the grid
+};
+static_assert(sizeof(ParticleRecord<3>) == 64, "one cache line per particle in 3D");
 
-  std::size_t size() const { return position.size(); }
+template <int D>
+struct ParticleStore {
+  std::vector<ParticleRecord<D>> records;
+  std::vector<double> last_collision;  ///< time of i's last collision (TC model), −∞ before the first
+
+  std::size_t size() const { return records.size(); }
+
+  Vec<D>& position(std::size_t i) { return records[i].position; }
+  const Vec<D>& position(std::size_t i) const { return records[i].position; }
+  Vec<D>& velocity(std::size_t i) { return records[i].velocity; }
+  const Vec<D>& velocity(std::size_t i) const { return records[i].velocity; }
+  double& local_time(std::size_t i) { return records[i].local_time; }
+  double local_time(std::size_t i) const { return records[i].local_time; }
+  std::uint32_t& counter(std::size_t i) { return records[i].counter; }
+  std::uint32_t counter(std::size_t i) const { return records[i].counter; }
+  std::int32_t& cell(std::size_t i) { return records[i].cell; }
+  std::int32_t cell(std::size_t i) const { return records[i].cell; }
+
+  /// A copy of every position (for callers that want the positions as one array).
+  std::vector<Vec<D>> positions() const {
+    std::vector<Vec<D>> out(size());
+    for (std::size_t i = 0; i < size(); ++i) out[i] = records[i].position;
+    return out;
+  }
+  std::vector<Vec<D>> velocities() const {
+    std::vector<Vec<D>> out(size());
+    for (std::size_t i = 0; i < size(); ++i) out[i] = records[i].velocity;
+    return out;
+  }
 
   /// Relabels the particles: new particle k is old particle order[k] (order is a permutation).
   void permute(const std::vector<std::uint32_t>& order) {
@@ -25,21 +59,13 @@ struct ParticleStore {
       auto old = field;
       for (std::size_t k = 0; k < order.size(); ++k) field[k] = old[order[k]];
     };
-    apply(position);
-    apply(velocity);
-    apply(local_time);
-    apply(counter);
+    apply(records);
     apply(last_collision);
-    apply(cell);
   }
 
   void resize(std::size_t n) {
-    position.assign(n, Vec<D>::Zero());
-    velocity.assign(n, Vec<D>::Zero());
-    local_time.assign(n, 0.0);
-    counter.assign(n, 0);
+    records.assign(n, ParticleRecord<D>{});
     last_collision.assign(n, -never);
-    cell.assign(n, -1);
   }
 };
 

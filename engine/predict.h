@@ -84,4 +84,11 @@ inline ExitPrediction interval_exit(double x, double v, double g, double lo, dou
   return out;
 }
 
+/// interval_exit for g = 0 without the general quadratic: the same arithmetic, so the same result.
+inline ExitPrediction ballistic_exit(double x, double v, double lo, double hi) {
+  if (v > 0.0) return {std::max(0.0, (hi - x) / v), +1};
+  if (v < 0.0) return {std::max(0.0, (lo - x) / v), -1};
+  return {};
+}
+
 }  // namespace grainflow

@@ -66,8 +66,8 @@ Frame make_frame(const SystemView<D>& s, FrameGeometry geometry, double shear_ra
   f.velocities.resize(n * D);
   for (std::size_t i = 0; i < n; ++i)
     for (int k = 0; k < D; ++k) {
-      f.positions[i * D + static_cast<std::size_t>(k)] = s.particles.position[i][k];
-      f.velocities[i * D + static_cast<std::size_t>(k)] = s.particles.velocity[i][k];
+      f.positions[i * D + static_cast<std::size_t>(k)] = s.particles.position(i)[k];
+      f.velocities[i * D + static_cast<std::size_t>(k)] = s.particles.velocity(i)[k];
     }
   return f;
 }
@@ -102,10 +102,10 @@ ParticleStore<D> particles_of(const CheckpointState& cp) {
   p.resize(n);
   for (std::size_t i = 0; i < n; ++i) {
     for (int k = 0; k < D; ++k) {
-      p.position[i][k] = cp.position[i * D + static_cast<std::size_t>(k)];
-      p.velocity[i][k] = cp.velocity[i * D + static_cast<std::size_t>(k)];
+      p.position(i)[k] = cp.position[i * D + static_cast<std::size_t>(k)];
+      p.velocity(i)[k] = cp.velocity[i * D + static_cast<std::size_t>(k)];
     }
-    p.counter[i] = cp.counter[i];
+    p.counter(i) = cp.counter[i];
     p.last_collision[i] = cp.last_collision[i];
   }
   return p;
@@ -266,13 +266,15 @@ RunSummary run_system(const RunConfig& cfg, const RunOptions& opt, Boundary boun
     const ParticleStore<D>& p = s.particles();
     cp.position.resize(n * D);
     cp.velocity.resize(n * D);
-    for (std::size_t i = 0; i < n; ++i)
+    cp.counter.resize(n);
+    for (std::size_t i = 0; i < n; ++i) {
       for (int k = 0; k < D; ++k) {
-        cp.position[i * D + static_cast<std::size_t>(k)] = p.position[i][k];
-        cp.velocity[i * D + static_cast<std::size_t>(k)] = p.velocity[i][k];
+        cp.position[i * D + static_cast<std::size_t>(k)] = p.position(i)[k];
+        cp.velocity[i * D + static_cast<std::size_t>(k)] = p.velocity(i)[k];
       }
+      cp.counter[i] = p.counter(i);
+    }
     cp.last_collision = p.last_collision;
-    cp.counter = p.counter;
     if constexpr (is_thermal_walls<Boundary>) cp.wall_rng = s.boundary().rng().state();
     if constexpr (is_lees_edwards<Boundary>) cp.shear_offset = s.boundary().offset(s.time());
     cp.sample_index = sample_index;
@@ -411,7 +413,7 @@ RunSummary run_dimension(const RunConfig& cfg, const RunOptions& opt, const Chec
         kin.shear_centre = 0.5 * box[1];
         auto p = prepare_particles<D, PeriodicBoundary<D>>(
             n, box, 1.0, {}, cfg.initial_temperature, rng, [&] { return PeriodicBoundary<D>(box); }, report);
-        for (std::size_t i = 0; i < p.size(); ++i) p.velocity[i] += kin.streaming_velocity(p.position[i]);
+        for (std::size_t i = 0; i < p.size(); ++i) p.velocity(i) += kin.streaming_velocity(p.position(i));
         note_preparation();
         return run_system<D>(cfg, opt, LeesEdwardsBoundary<D>(box, cfg.shear_rate), std::move(p), kin,
                              FrameGeometry::lees_edwards, extra, seconds_since(t0), nullptr);

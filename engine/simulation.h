@@ -8,6 +8,7 @@
 // This is correct because every particle whose trajectory changes re-predicts against all of its
 // neighbours, so for every pair that will collide at least one of the two holds an event no later
 // than that collision.
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <cstdint>
@@ -80,9 +81,9 @@ class Simulation {
     collision_time_.assign(n, never);
     aux_.assign(n, 0);
     for (std::size_t i = 0; i < n; ++i) {
-      p_.local_time[i] = now_;
-      p_.cell[i] = grid_.linear(grid_.coords_of(p_.position[i]));
-      grid_.insert(static_cast<std::int32_t>(i), p_.cell[i]);
+      p_.local_time(i) = now_;
+      p_.cell(i) = grid_.linear(grid_.coords_of(p_.position(i)));
+      grid_.insert(static_cast<std::int32_t>(i), p_.cell(i));
     }
     system_slot_ = static_cast<Slot>(n);
     queue_.reset(n + 1, initial_event_spacing());
@@ -140,8 +141,8 @@ class Simulation {
     const double pending_time_trigger = queue_.time_of(system_slot_);
     grid_ = CellGrid<D>(boundary_.box(), settings_.min_cell_side, p_.size());
     for (std::size_t i = 0; i < p_.size(); ++i) {
-      p_.cell[i] = grid_.linear(grid_.coords_of(p_.position[i]));
-      grid_.insert(static_cast<std::int32_t>(i), p_.cell[i]);
+      p_.cell(i) = grid_.linear(grid_.coords_of(p_.position(i)));
+      grid_.insert(static_cast<std::int32_t>(i), p_.cell(i));
     }
     queue_.reset(p_.size() + 1, initial_event_spacing());
     for (std::size_t i = 0; i < p_.size(); ++i) predict(static_cast<Slot>(i));
@@ -196,42 +197,58 @@ class Simulation {
  private:
   double initial_event_spacing() const {
     double v2 = 0.0;
-    for (const auto& v : p_.velocity) v2 += v.squaredNorm();
+    for (const auto& rec : p_.records) v2 += rec.velocity.squaredNorm();
     const double speed = std::sqrt(std::max(v2 / static_cast<double>(p_.size()), 1e-300));
     // about one event per particle per cell transit time
     return settings_.min_cell_side / speed / static_cast<double>(p_.size());
   }
 
   void advance(Slot i) {
-    const double dt = now_ - p_.local_time[i];
+    const double dt = now_ - p_.local_time(i);
     if (dt == 0.0) return;
     if (has_force_) {
-      p_.position[i] += p_.velocity[i] * dt + (0.5 * dt * dt) * settings_.acceleration;
-      p_.velocity[i] += settings_.acceleration * dt;
+      p_.position(i) += p_.velocity(i) * dt + (0.5 * dt * dt) * settings_.acceleration;
+      p_.velocity(i) += settings_.acceleration * dt;
     } else {
-      p_.position[i] += p_.velocity[i] * dt;
+      p_.position(i) += p_.velocity(i) * dt;
     }
-    p_.local_time[i] = now_;
+    p_.local_time(i) = now_;
   }
 
   /// Position and velocity of j extrapolated to now, without touching j's stored state.
   void extrapolate(Slot j, Vec<D>& x, Vec<D>& v) const {
-    const double dt = now_ - p_.local_time[j];
+    const double dt = now_ - p_.local_time(j);
     if (has_force_) {
-      x = p_.position[j] + p_.velocity[j] * dt + (0.5 * dt * dt) * settings_.acceleration;
-      v = p_.velocity[j] + settings_.acceleration * dt;
+      x = p_.position(j) + p_.velocity(j) * dt + (0.5 * dt * dt) * settings_.acceleration;
+      v = p_.velocity(j) + settings_.acceleration * dt;
     } else {
-      x = p_.position[j] + p_.velocity[j] * dt;
-      v = p_.velocity[j];
+      x = p_.position(j) + p_.velocity(j) * dt;
+      v = p_.velocity(j);
     }
   }
 
   /// Finds i's earliest event from now (i must be advanced to now) and schedules it: the earliest
   /// collision with any particle of the neighbour cells becomes i's collision candidate.
   void predict(Slot i) {
-    const Coords c = grid_.coords(p_.cell[i]);
+    if (settings_.diameter_growth_rate != 0.0) {
+      predict_with<PairMode::growing>(i);
+    } else if (has_force_) {
+      predict_with<PairMode::forced>(i);
+    } else {
+      predict_with<PairMode::ballistic>(i);
+    }
+  }
+
+  enum class PairMode { ballistic, forced, growing };
+
+  template <PairMode Mode>
+  void predict_with(Slot i) {
+    const Coords c = grid_.coords(p_.cell(i));
     Candidate best;
-    boundary_.for_each_neighbour_cell(grid_, c, now_, [&](std::int32_t cell) { scan_cell(i, cell, best); });
+    scan_neighbourhood<Mode>(i, best, [&](auto&& visit) {
+      boundary_.for_each_neighbour_cell(grid_, c, now_, visit);
+      return true;
+    });
     keep_candidate(i, best);
     schedule(i, c);
   }
@@ -243,14 +260,26 @@ class Simulation {
   /// or is held by the partner, whose own candidate only ever gets earlier between its full scans;
   /// a full scan follows every velocity change and every candidate found stale.
   void predict_after_crossing(Slot i, const Coords& c, int axis, int direction) {
+    if (settings_.diameter_growth_rate != 0.0) {
+      predict_after_crossing_with<PairMode::growing>(i, c, axis, direction);
+    } else if (has_force_) {
+      predict_after_crossing_with<PairMode::forced>(i, c, axis, direction);
+    } else {
+      predict_after_crossing_with<PairMode::ballistic>(i, c, axis, direction);
+    }
+  }
+
+  template <PairMode Mode>
+  void predict_after_crossing_with(Slot i, const Coords& c, int axis, int direction) {
     Candidate best{collision_time_[i], partner_[i]};
-    if (best.time != never && p_.counter[best.partner] != partner_counter_[i]) {
-      predict(i);  // the candidate's partner has changed course: nothing from the last scan holds
+    if (best.time != never && p_.counter(best.partner) != partner_counter_[i]) {
+      predict_with<Mode>(i);  // the candidate's partner has changed course: nothing from the last scan holds
       return;
     }
-    if (!boundary_.for_each_entered_cell(grid_, c, axis, direction, now_,
-                                         [&](std::int32_t cell) { scan_cell(i, cell, best); })) {
-      predict(i);
+    if (!scan_neighbourhood<Mode>(i, best, [&](auto&& visit) {
+          return boundary_.for_each_entered_cell(grid_, c, axis, direction, now_, visit);
+        })) {
+      predict_with<Mode>(i);
       return;
     }
     if (best.partner != partner_[i] || best.time != collision_time_[i]) keep_candidate(i, best);
@@ -262,38 +291,109 @@ class Simulation {
     Slot partner = 0;
   };
 
-  /// Tests i against every particle of `cell`. Pairs that cannot beat the best so far are rejected
-  /// before the square root: s = c/(−b + √(b² − v²c)) ≥ c/(−2b) since √(b² − v²c) ≤ −b.
+  /// Tests i against every particle of `cell`, whose images sit at x + shift and move with
+  /// v + shift_vx ê_x (the boundary's walk says which). i's image-shifted state is formed once per
+  /// cell, so a pair costs one record read (position, clock, velocity: one cache line), the
+  /// extrapolation of j to now and the contact root.
+  /// An occupied cell of a walk: its first particle and the image of its particles.
+  struct PendingCell {
+    std::int32_t first;
+    double shift_vx;
+    Vec<D> shift;
+  };
+
+  /// Runs `walk` (which calls its visitor with (cell, shift, shift_vx) for each cell, and returns
+  /// the boundary walk's answer) and tests i against the particles of every cell visited. The
+  /// occupied cells are gathered first and the first record of each prefetched, so that at large N
+  /// the cache misses of one prediction overlap instead of following one another.
+  template <PairMode Mode, class Walk>
+  bool scan_neighbourhood(Slot i, Candidate& best, Walk&& walk) {
+    constexpr int capacity = 64;  // ≥ any boundary's neighbourhood (Lees–Edwards: 33 cells)
+    std::array<PendingCell, capacity> pending;
+    int count = 0;
+    auto flush = [&] {
+      for (int q = 0; q < count; ++q) scan_cell<Mode>(i, pending[q], best);
+      count = 0;
+    };
+    // always_inline: called for each of the 3^D cells; out of line the call costs as much as the
+    // pair tests (callgrind)
+    const bool answered =
+        walk([&](std::int32_t cell, const Vec<D>& shift, double shift_vx) __attribute__((always_inline)) {
+          const std::int32_t first = grid_.first(cell);
+          if (first == CellGrid<D>::none) return;
+          __builtin_prefetch(&p_.records[static_cast<std::size_t>(first)]);
+          const std::int32_t second = grid_.next(first);
+          if (second != CellGrid<D>::none) __builtin_prefetch(&p_.records[static_cast<std::size_t>(second)]);
+          pending[count++] = {first, shift_vx, shift};
+          if (count == capacity) flush();
+        });
+    flush();
+    return answered;
+  }
+
+  template <PairMode Mode>
+  [[gnu::always_inline]] void scan_cell(Slot i, const PendingCell& cell, Candidate& best) const {
+    const ParticleRecord<D>& pi = p_.records[i];
+    Vec<D> xs = pi.position - cell.shift, vs = pi.velocity;
+    vs[0] -= cell.shift_vx;
+    if constexpr (Mode == PairMode::growing) {
+      scan_cell_growing(i, cell.first, xs, vs, best);
+    } else {
+      scan_cell_ballistic<Mode == PairMode::forced>(i, cell.first, xs, vs, best);
+    }
+  }
+
+  /// The pair test for a constant contact distance. Pairs that cannot beat the best so far are
+  /// rejected before the square root: s = c/(−b + √(b² − v²c)) ≥ c/(−2b) since √(b² − v²c) ≤ −b.
   /// (Measured with callgrind: a branch-free variant that evaluates every pair executes 20% more
   /// instructions and runs no faster; the loop is instruction-bound, not misprediction-bound.)
-  /// Inlined into the cell walk: 27 calls per prediction cost 15% of the instructions otherwise.
-  [[gnu::always_inline]] void scan_cell(Slot i, std::int32_t cell, Candidate& best) const {
-    const Vec<D>& xi = p_.position[i];
-    const Vec<D>& vi = p_.velocity[i];
+  /// Written on scalars: Eigen's SSE2 packets for 3-vectors cost shuffles here (callgrind).
+  template <bool Force>
+  [[gnu::always_inline]] void scan_cell_ballistic(Slot i, std::int32_t first, const Vec<D>& xs, const Vec<D>& vs,
+                                                  Candidate& best) const {
+    const double sigma2 = settings_.diameter * settings_.diameter;
+    const Vec<D>& g = settings_.acceleration;
+    for (std::int32_t j = first; j != CellGrid<D>::none; j = grid_.next(j)) {
+      if (static_cast<Slot>(j) == i) continue;
+      const ParticleRecord<D>& pj = p_.records[static_cast<std::size_t>(j)];
+      const double dt = now_ - pj.local_time;
+      Vec<D> r, v;
+      for (int k = 0; k < D; ++k) {
+        r[k] = Force ? xs[k] - (pj.position[k] + pj.velocity[k] * dt + 0.5 * dt * dt * g[k])
+                     : xs[k] - (pj.position[k] + pj.velocity[k] * dt);
+        v[k] = Force ? vs[k] - (pj.velocity[k] + g[k] * dt) : vs[k] - pj.velocity[k];
+      }
+      const double b = dot(r, v);
+      if (b >= 0.0) continue;
+      const double gap = dot(r, r) - sigma2;
+      double s = 0.0;  // touching (or overlapped by round-off) and approaching: now
+      if (gap > 0.0) {
+        // 1e-9: a margin far above round-off, so that the filter never rejects a winner
+        if (gap > -2.0 * b * (best.time - now_) * (1.0 + 1e-9)) continue;
+        const double disc = b * b - dot(v, v) * gap;
+        if (disc <= 0.0) continue;
+        s = gap / (-b + std::sqrt(disc));  // pair_contact_delay, term by term
+      }
+      if (now_ + s < best.time) best = {now_ + s, static_cast<Slot>(j)};
+    }
+  }
+
+  /// a·b as a plain sum starting from the first product (a sum started at 0.0 costs an add: x + 0.0
+  /// is not x for x = −0.0, so the compiler must keep it).
+  static double dot(const Vec<D>& a, const Vec<D>& b) {
+    double sum = a[0] * b[0];
+    for (int k = 1; k < D; ++k) sum += a[k] * b[k];
+    return sum;
+  }
+
+  /// Lubachevsky–Stillinger preparation only: the contact distance grows.
+  void scan_cell_growing(Slot i, std::int32_t first, const Vec<D>& xs, const Vec<D>& vs, Candidate& best) const {
     const double sigma = contact_distance();
-    const double growth = settings_.diameter_growth_rate;
-    Vec<D> xj, vj, r, v;
-    for (std::int32_t j = grid_.first(cell); j != CellGrid<D>::none; j = grid_.next(j)) {
+    Vec<D> xj, vj;
+    for (std::int32_t j = first; j != CellGrid<D>::none; j = grid_.next(j)) {
       if (static_cast<Slot>(j) == i) continue;
       extrapolate(static_cast<Slot>(j), xj, vj);
-      boundary_.pair(xi, vi, xj, vj, now_, r, v);
-      double s;
-      if (growth == 0.0) {
-        const double b = r.dot(v);
-        if (b >= 0.0) continue;
-        const double gap = r.squaredNorm() - sigma * sigma;
-        if (gap <= 0.0) {
-          s = 0.0;  // touching (or overlapped by round-off) and approaching: now
-        } else {
-          // 1e-9: a margin far above round-off, so that the filter never rejects a winner
-          if (gap > -2.0 * b * (best.time - now_) * (1.0 + 1e-9)) continue;
-          const double disc = b * b - v.squaredNorm() * gap;
-          if (disc <= 0.0) continue;
-          s = gap / (-b + std::sqrt(disc));  // pair_contact_delay, term by term
-        }
-      } else {
-        s = growing_contact_delay<D>(r, v, sigma, growth);
-      }
+      const double s = growing_contact_delay<D>(xs - xj, vs - vj, sigma, settings_.diameter_growth_rate);
       if (now_ + s < best.time) best = {now_ + s, static_cast<Slot>(j)};
     }
   }
@@ -301,19 +401,20 @@ class Simulation {
   void keep_candidate(Slot i, const Candidate& best) {
     collision_time_[i] = best.time;
     partner_[i] = best.partner;
-    partner_counter_[i] = best.time == never ? 0 : p_.counter[best.partner];
+    partner_counter_[i] = best.time == never ? 0 : p_.counter(best.partner);
   }
 
   /// i's event: the earliest of its collision candidate, leaving cell c, a wall and a rescan.
   void schedule(Slot i, const Coords& c) {
-    const Vec<D>& xi = p_.position[i];
-    const Vec<D>& vi = p_.velocity[i];
+    const Vec<D>& xi = p_.position(i);
+    const Vec<D>& vi = p_.velocity(i);
     double best = never;
     EventKind kind = EventKind::none;
     std::uint32_t aux = 0;
     for (int k = 0; k < D; ++k) {
+      const double lo = grid_.lower(k, c[k]), hi = grid_.upper(k, c[k]);
       const ExitPrediction e =
-          interval_exit(xi[k], vi[k], settings_.acceleration[k], grid_.lower(k, c[k]), grid_.upper(k, c[k]));
+          has_force_ ? interval_exit(xi[k], vi[k], settings_.acceleration[k], lo, hi) : ballistic_exit(xi[k], vi[k], lo, hi);
       if (e.delay < best) {
         best = e.delay;
         kind = EventKind::cell_crossing;
@@ -346,7 +447,7 @@ class Simulation {
       case EventKind::collision: {
         const Slot j = partner_[i];
         advance(i);
-        if (p_.counter[j] != partner_counter_[i]) {  // stale: the partner changed course since
+        if (p_.counter(j) != partner_counter_[i]) {  // stale: the partner changed course since
           predict(i);
           return;
         }
@@ -355,21 +456,21 @@ class Simulation {
       }
       case EventKind::cell_crossing: {
         advance(i);
-        Coords c = grid_.coords(p_.cell[i]);
-        grid_.remove(static_cast<std::int32_t>(i), p_.cell[i]);
-        boundary_.cross_face(grid_, c, static_cast<int>(aux_[i] / 2), (aux_[i] % 2) ? +1 : -1, p_.position[i],
-                             p_.velocity[i], now_);
-        p_.cell[i] = grid_.linear(c);
-        grid_.insert(static_cast<std::int32_t>(i), p_.cell[i]);
+        Coords c = grid_.coords(p_.cell(i));
+        grid_.remove(static_cast<std::int32_t>(i), p_.cell(i));
+        boundary_.cross_face(grid_, c, static_cast<int>(aux_[i] / 2), (aux_[i] % 2) ? +1 : -1, p_.position(i),
+                             p_.velocity(i), now_);
+        p_.cell(i) = grid_.linear(c);
+        grid_.insert(static_cast<std::int32_t>(i), p_.cell(i));
         predict_after_crossing(i, c, static_cast<int>(aux_[i] / 2), (aux_[i] % 2) ? +1 : -1);
         return;
       }
       case EventKind::wall: {
         advance(i);
-        WallRecord<D> rec{now_, i, static_cast<int>(aux_[i]), p_.position[i], p_.velocity[i], p_.velocity[i]};
-        boundary_.wall_collide(aux_[i] ? +1 : -1, p_.velocity[i]);
-        rec.velocity_after = p_.velocity[i];
-        ++p_.counter[i];
+        WallRecord<D> rec{now_, i, static_cast<int>(aux_[i]), p_.position(i), p_.velocity(i), p_.velocity(i)};
+        boundary_.wall_collide(aux_[i] ? +1 : -1, p_.velocity(i));
+        rec.velocity_after = p_.velocity(i);
+        ++p_.counter(i);
         ++wall_hits_;
         for (Observer<D>* o : wall_observers_) o->on_wall(rec);
         predict(i);
@@ -389,7 +490,7 @@ class Simulation {
     advance(j);
     CollisionRecord<D> rec;
     Vec<D> v;
-    boundary_.pair(p_.position[i], p_.velocity[i], p_.position[j], p_.velocity[j], now_, rec.separation, v);
+    boundary_.pair(p_.position(i), p_.velocity(i), p_.position(j), p_.velocity(j), now_, rec.separation, v);
     const CollisionRule& rule = settings_.rule;
     const double e = rule.effective_restitution(now_, p_.last_collision[i], p_.last_collision[j]);
     const CollisionOutcome<D> out =
@@ -397,17 +498,17 @@ class Simulation {
     rec.time = now_;
     rec.i = i;
     rec.j = j;
-    rec.position_i = p_.position[i];
-    rec.position_j = p_.position[j];
-    rec.velocity_i = p_.velocity[i];
-    rec.velocity_j = p_.velocity[j];
+    rec.position_i = p_.position(i);
+    rec.position_j = p_.position(j);
+    rec.velocity_i = p_.velocity(i);
+    rec.velocity_j = p_.velocity(j);
     rec.impulse_i = out.impulse_on_i;
     rec.energy_change = out.energy_change;
     rec.made_elastic = e != rule.restitution;
-    p_.velocity[i] += out.impulse_on_i / rule.mass;
-    p_.velocity[j] -= out.impulse_on_i / rule.mass;
-    ++p_.counter[i];
-    ++p_.counter[j];
+    p_.velocity(i) += out.impulse_on_i / rule.mass;
+    p_.velocity(j) -= out.impulse_on_i / rule.mass;
+    ++p_.counter(i);
+    ++p_.counter(j);
     p_.last_collision[i] = now_;
     p_.last_collision[j] = now_;
     ++collisions_;
@@ -426,7 +527,7 @@ class Simulation {
                                 static_cast<double>(p_.size());
     double c2 = 0.0;
     for (std::size_t i = 0; i < p_.size(); ++i)
-      c2 += (p_.velocity[i] - boundary_.streaming_velocity(p_.position[i])).squaredNorm();
+      c2 += (p_.velocity(i) - boundary_.streaming_velocity(p_.position(i))).squaredNorm();
     const double thermal_rate = std::sqrt(c2 / (D * static_cast<double>(p_.size()))) / settings_.diameter;
     const bool frozen = dt <= 0.0 && per_particle > 0.0;
     if (frozen || (thermal_rate > 0.0 && per_particle / (dt * thermal_rate) > settings_.collapse_rate_limit)) {

@@ -88,8 +88,8 @@ TEST_CASE("elastic dense run conserves energy and momentum and never overlaps", 
     double e = 0.0;
     Vec<3> p = Vec<3>::Zero();
     for (std::size_t i = 0; i < n; ++i) {
-      e += 0.5 * sim.particles().velocity[i].squaredNorm();
-      p += sim.particles().velocity[i];
+      e += 0.5 * sim.particles().velocity(i).squaredNorm();
+      p += sim.particles().velocity(i);
     }
     return std::make_pair(e, p);
   };

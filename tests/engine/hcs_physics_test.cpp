@@ -55,10 +55,13 @@ CoolingRun seed_average(std::size_t n, double phi, double e, int seeds) {
 
 // N = 108 at φ = 0.3 has L = 5.7σ, far below the vortex critical length 9.8σ (physics.md §3.2), so
 // Haff's law with the Enskog + Sonine slope −0.0921 holds; ±3% covers pre-collisional velocity
-// correlations at φ = 0.3 and statistics of 10 seeds. a2 = −0.0153 within 0.005 (noise for N ~ 10²
-// with time averaging).
+// correlations at φ = 0.3 (the slope's seed-to-seed spread is only 0.0013). a2 = −0.0153 within
+// 0.005: the time-averaged a2 of one N = 108 run scatters by 0.0106 from seed to seed (measured over
+// 100 seeds: mean −0.0144 ± 0.0011), so the 40-seed mean has an error of 0.0017 and 0.005 is 3σ.
+// (With 10 seeds, as before, 0.005 was 1.5σ: a round-off change of the trajectories moved the mean
+// to −0.0082.)
 TEST_CASE("3D homogeneous cooling follows Haff's law with the Enskog-Sonine slope", "[physics][hcs]") {
-  const CoolingRun r = seed_average<3>(108, 0.3, 0.85, 10);
+  const CoolingRun r = seed_average<3>(108, 0.3, 0.85, 40);
   const double expected = analysis::haff_slope(3, 0.85);
   INFO("slope " << r.slope << " (theory " << expected << "), a2 " << r.mean_kurtosis);
   CHECK(expected == Approx(-0.0921).epsilon(0.001));
@@ -66,13 +69,13 @@ TEST_CASE("3D homogeneous cooling follows Haff's law with the Enskog-Sonine slop
   CHECK(r.mean_kurtosis == Approx(analysis::sonine_a2(3, 0.85)).margin(0.005));
 }
 
-// 2D: slope −0.1378 and a2 = −0.0274 at e = 0.85 (physics.md §2.2), same tolerances. Disks are
+// 2D: slope −0.1378 and a2 = −0.0274 at e = 0.85 (physics.md §2.2), same tolerances and seeds. Disks are
 // unstable at much smaller boxes than spheres: at φ = 0.3 and e = 0.85, N = 108 (L = 16.8σ) already
 // cools 10% slower and N = 400 clusters (slope −0.060), while N = 30 (L = 8.7σ) is on Haff
 // (measured over 4 seeds). So the 2D check uses φ = 0.1, N = 108 (L = 29σ, 56 mean free paths),
 // where the slope is independent of φ as Enskog theory says it must be.
 TEST_CASE("2D homogeneous cooling follows Haff's law with the Enskog-Sonine slope", "[physics][hcs]") {
-  const CoolingRun r = seed_average<2>(108, 0.1, 0.85, 10);
+  const CoolingRun r = seed_average<2>(108, 0.1, 0.85, 40);
   const double expected = analysis::haff_slope(2, 0.85);
   INFO("slope " << r.slope << " (theory " << expected << "), a2 " << r.mean_kurtosis);
   CHECK(r.slope == Approx(expected).epsilon(0.03));

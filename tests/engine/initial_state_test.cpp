@@ -16,11 +16,11 @@ void check_state(const ParticleStore<D>& p, const Vec<D>& box, double temperatur
   Vec<D> momentum = Vec<D>::Zero();
   double c2 = 0.0;
   for (std::size_t i = 0; i < p.size(); ++i) {
-    momentum += p.velocity[i];
-    c2 += p.velocity[i].squaredNorm();
+    momentum += p.velocity(i);
+    c2 += p.velocity(i).squaredNorm();
     for (int k = 0; k < D; ++k) {
-      CHECK(p.position[i][k] >= 0.0);
-      CHECK(p.position[i][k] < box[k]);
+      CHECK(p.position(i)[k] >= 0.0);
+      CHECK(p.position(i)[k] < box[k]);
     }
   }
   CHECK(momentum.norm() < 1e-10 * static_cast<double>(p.size()));
@@ -43,16 +43,16 @@ TEST_CASE("the same seed gives the same state, another seed another", "[unit][in
   const auto a = prepared_periodic<3>(500, 0.4, 9);
   const auto b = prepared_periodic<3>(500, 0.4, 9);
   const auto c = prepared_periodic<3>(500, 0.4, 10);
-  CHECK(a.position == b.position);
-  CHECK(a.velocity == b.velocity);
-  CHECK(a.position != c.position);
+  CHECK(a.positions() == b.positions());
+  CHECK(a.velocities() == b.velocities());
+  CHECK(a.positions() != c.positions());
 }
 
 TEST_CASE("particles between walls stay half a diameter from them", "[unit][initial]") {
   Vec<3> box(20.0, 8.0, 8.0);
   Rng rng(2);
   const auto placed = place_particles<3>(500, box, 1.0, PlacementRegion{true}, rng);
-  for (const auto& x : placed.particles.position) {
+  for (const auto& x : placed.particles.positions()) {
     CHECK(x[0] >= 0.5);
     CHECK(x[0] <= box[0] - 0.5);
   }

@@ -4,7 +4,8 @@
 #include <catch2/catch.hpp>
 
 #include <algorithm>
-#include <set>
+#include <cmath>
+#include <map>
 #include <tuple>
 
 #include "engine/boundary_lees_edwards.h"
@@ -17,34 +18,69 @@ using namespace grainflow;
 
 namespace {
 
+/// The image a walk gives each cell: its particles appear next to the scanning cell at x + shift
+/// and move with v + shift_vx ê_x.
+template <int D>
+struct Image {
+  Vec<D> shift;
+  double shift_vx;
+};
+
 template <int D, class Boundary>
-std::set<std::int32_t> neighbours(const Boundary& b, const CellGrid<D>& grid, const typename CellGrid<D>::Coords& c) {
-  std::set<std::int32_t> out;
-  b.for_each_neighbour_cell(grid, c, 0.0, [&](std::int32_t cell) { out.insert(cell); });
+std::map<std::int32_t, Image<D>> neighbours(const Boundary& b, const CellGrid<D>& grid,
+                                            const typename CellGrid<D>::Coords& c) {
+  std::map<std::int32_t, Image<D>> out;
+  b.for_each_neighbour_cell(grid, c, 0.3, [&](std::int32_t cell, const Vec<D>& shift, double shift_vx) {
+    CHECK(out.count(cell) == 0);  // every cell once
+    out[cell] = {shift, shift_vx};
+  });
   return out;
 }
 
-/// For every cell and every face: entered ∪ old neighbourhood ⊇ new neighbourhood and entered ⊆ new.
+/// Each visited cell's image lies next to c: along every axis its centre, shifted, is at most
+/// `reach` cell widths from c's centre (1 for a plain 3^D neighbourhood; the sliding rows of
+/// Lees–Edwards span 5 cells along x: up to 3 widths).
+template <int D>
+void check_images_adjacent(const CellGrid<D>& grid, const typename CellGrid<D>::Coords& c,
+                           const std::map<std::int32_t, Image<D>>& images, double reach_x) {
+  for (const auto& [cell, image] : images) {
+    const auto n = grid.coords(cell);
+    for (int k = 0; k < D; ++k) {
+      const double distance = std::abs((n[k] - c[k]) * grid.width(k) + image.shift[k]) / grid.width(k);
+      CHECK(distance <= (k == 0 ? reach_x : 1.0) + 1e-9);
+    }
+  }
+}
+
+/// For every cell and every face: entered ∪ old neighbourhood ⊇ new neighbourhood, entered ⊆ new,
+/// and the entered cells carry the images the full walk of the new cell gives them.
 template <int D, class Boundary>
-void check_layers(const Boundary& b, const CellGrid<D>& grid, bool walls_along_x) {
+void check_layers(const Boundary& b, const CellGrid<D>& grid, bool walls_along_x, double reach_x = 1.0) {
   using Coords = typename CellGrid<D>::Coords;
   int partial = 0;
   for (std::int32_t index = 0; index < static_cast<std::int32_t>(grid.size()); ++index) {
     const Coords old_cell = grid.coords(index);
+    check_images_adjacent<D>(grid, old_cell, neighbours<D>(b, grid, old_cell), reach_x);
     for (int axis = 0; axis < D; ++axis)
       for (int direction : {-1, +1}) {
         Coords c = old_cell;
         c[axis] += direction;
         if (walls_along_x && axis == 0 && (c[0] < 0 || c[0] >= grid.count(0))) continue;
         c[axis] = wrap_cell(c[axis], grid.count(axis));
-        std::set<std::int32_t> entered;
-        if (!b.for_each_entered_cell(grid, c, axis, direction, 0.0,
-                                     [&](std::int32_t cell) { entered.insert(cell); }))
+        std::map<std::int32_t, Image<D>> entered;
+        if (!b.for_each_entered_cell(grid, c, axis, direction, 0.3,
+                                     [&](std::int32_t cell, const Vec<D>& shift, double shift_vx) {
+                                       entered[cell] = {shift, shift_vx};
+                                     }))
           continue;  // the boundary asks for a full scan here
         ++partial;
         const auto before = neighbours<D>(b, grid, old_cell), after = neighbours<D>(b, grid, c);
-        for (std::int32_t cell : entered) CHECK(after.count(cell) == 1);
-        for (std::int32_t cell : after) CHECK((before.count(cell) == 1 || entered.count(cell) == 1));
+        for (const auto& [cell, image] : entered) {
+          REQUIRE(after.count(cell) == 1);
+          CHECK(image.shift == after.at(cell).shift);
+          CHECK(image.shift_vx == after.at(cell).shift_vx);
+        }
+        for (const auto& kv : after) CHECK((before.count(kv.first) == 1 || entered.count(kv.first) == 1));
       }
   }
   CHECK(partial > 0);
@@ -79,7 +115,7 @@ TEST_CASE("after a cell crossing the entered layer completes the neighbourhood",
   check_layers<3>(ThermalWallBoundary<3>(Vec<3>(7.0, 6.0, 5.0), 1.0, 1.0, 2.0, 1.0, Rng(1)), g3, true);
   LeesEdwardsBoundary<3> shear(Vec<3>(7.0, 6.0, 5.0), 0.5);
   shear.attach_grid(g3);
-  check_layers<3>(shear, g3, false);
+  check_layers<3>(shear, g3, false, 3.0);
   const CellGrid<2> g2(Vec<2>(6.0, 5.0), 1.0, 0);
   check_layers<2>(PeriodicBoundary<2>(Vec<2>(6.0, 5.0)), g2, false);
   check_layers<2>(ThermalWallBoundary<2>(Vec<2>(6.0, 5.0), 1.0, 1.0, 2.0, 1.0, Rng(1)), g2, true);
@@ -89,7 +125,7 @@ TEST_CASE("relabelling along a space-filling curve changes no collision", "[unit
   const std::size_t n = 400;
   const Vec<3> box = grainflow::testing::cubic_box<3>(n, 0.3);
   const ParticleStore<3> p = grainflow::testing::prepared_periodic<3>(n, 0.3, 5);
-  const std::vector<std::uint32_t> order = spatial_order<3>(p.position, box, 1.0);
+  const std::vector<std::uint32_t> order = spatial_order<3>(p.positions(), box, 1.0);
   std::vector<std::uint32_t> sorted = order;
   std::sort(sorted.begin(), sorted.end());
   for (std::size_t k = 0; k < n; ++k) REQUIRE(sorted[k] == k);  // a permutation

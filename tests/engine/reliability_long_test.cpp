@@ -28,7 +28,7 @@ double minimum_separation(const Sim& sim) {
   Vec<3> r, v;
   for (std::size_t i = 0; i < p.size(); ++i)
     for (std::size_t j = i + 1; j < p.size(); ++j) {
-      sim.boundary().pair(p.position[i], p.velocity[i], p.position[j], p.velocity[j], sim.time(), r, v);
+      sim.boundary().pair(p.position(i), p.velocity(i), p.position(j), p.velocity(j), sim.time(), r, v);
       best = std::min(best, r.squaredNorm());
     }
   return std::sqrt(best);
@@ -37,7 +37,7 @@ double minimum_separation(const Sim& sim) {
 template <class Sim>
 double kinetic_energy(const Sim& sim) {
   double k = 0.0;
-  for (const auto& v : sim.particles().velocity) k += 0.5 * v.squaredNorm();
+  for (const auto& v : sim.particles().velocities()) k += 0.5 * v.squaredNorm();
   return k;
 }
 
@@ -56,7 +56,7 @@ TEST_CASE("10^8 elastic collisions at phi = 0.5: no overlap, bounded energy drif
   REQUIRE(minimum_separation(sim) >= 1.0 - 1e-9);
   const double k0 = kinetic_energy(sim);
   Vec<3> p0 = Vec<3>::Zero();
-  for (const auto& v : sim.particles().velocity) p0 += v;
+  for (const auto& v : sim.particles().velocities()) p0 += v;
   const std::uint64_t total = 100'000'000, chunk = total / 4;
   const auto t0 = std::chrono::steady_clock::now();
   double worst_drift = 0.0;
@@ -67,7 +67,7 @@ TEST_CASE("10^8 elastic collisions at phi = 0.5: no overlap, bounded energy drif
     const double drift = std::abs(kinetic_energy(sim) - k0) / k0;
     worst_drift = std::max(worst_drift, drift);
     Vec<3> momentum = Vec<3>::Zero();
-    for (const auto& v : sim.particles().velocity) momentum += v;
+    for (const auto& v : sim.particles().velocities()) momentum += v;
     momentum -= p0;
     std::printf("reliability_long: %llu collisions, t = %.6g, min separation − σ = %.3e, |ΔK|/K = %.3e, |ΔP| = %.2e\n",
                 static_cast<unsigned long long>(sim.collisions()), sim.time(), separation - 1.0, drift,

@@ -37,7 +37,7 @@ struct ShearSystem {
     return k;
   }
   static ParticleStore<D> sheared(ParticleStore<D> p, const Kinematics<D>& kin) {
-    for (std::size_t i = 0; i < p.size(); ++i) p.velocity[i] += kin.streaming_velocity(p.position[i]);
+    for (std::size_t i = 0; i < p.size(); ++i) p.velocity(i) += kin.streaming_velocity(p.position(i));
     return p;
   }
   static SimulationSettings<D> settings(double e) {
@@ -140,8 +140,8 @@ TEST_CASE("homogeneous shear has the imposed linear velocity profile", "[physics
     run_collisions(s.sim, 5 * n / 2);
     s.sim.synchronize();
     for (std::size_t i = 0; i < n; ++i) {
-      const int b = std::min(strips - 1, static_cast<int>(s.sim.particles().position[i][1] / s.box[1] * strips));
-      sum[b] += s.sim.particles().velocity[i][0];
+      const int b = std::min(strips - 1, static_cast<int>(s.sim.particles().position(i)[1] / s.box[1] * strips));
+      sum[b] += s.sim.particles().velocity(i)[0];
       count[b] += 1.0;
     }
   }

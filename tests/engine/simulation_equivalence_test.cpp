@@ -24,13 +24,27 @@ struct CollisionLog : Observer<D> {
   }
 };
 
-/// Periodic box whose "neighbour cells" are all cells: every pair is tested (O(N) per prediction).
+/// Periodic box whose "neighbour cells" are all cells: every pair is tested (O(N) per prediction),
+/// each cell at the image whose centre is nearest to the scanning cell's (minimum image of cells).
 template <int D>
 struct AllPairsPeriodic : PeriodicBoundary<D> {
   using PeriodicBoundary<D>::PeriodicBoundary;
   template <class F>
-  void for_each_neighbour_cell(const CellGrid<D>& grid, const typename CellGrid<D>::Coords&, double, F&& visit) const {
-    for (std::size_t c = 0; c < grid.size(); ++c) visit(static_cast<std::int32_t>(c));
+  void for_each_neighbour_cell(const CellGrid<D>& grid, const typename CellGrid<D>::Coords& c, double, F&& visit) const {
+    for (std::size_t cell = 0; cell < grid.size(); ++cell) {
+      const auto n = grid.coords(static_cast<std::int32_t>(cell));
+      Vec<D> shift = Vec<D>::Zero();
+      for (int k = 0; k < D; ++k) {
+        const int d = n[k] - c[k];
+        if (2 * d > grid.count(k)) shift[k] = -this->box()[k];
+        if (2 * d < -grid.count(k)) shift[k] = this->box()[k];
+      }
+      visit(static_cast<std::int32_t>(cell), shift, 0.0);
+    }
+  }
+  template <class F>
+  bool for_each_entered_cell(const CellGrid<D>&, const typename CellGrid<D>::Coords&, int, int, double, F&&) const {
+    return false;  // always the full (all-pairs) scan
   }
 };
 
