@@ -125,9 +125,17 @@ bool load_state(const System& s, ParticleStore<D>& p) {
 }
 
 /// Prepares (in a child: the preparation's memory must not count for the parent) and caches.
+/// Whether the cache holds s's state, judged by the file's size: loading it here would leave its
+/// freed pages in this process, which every forked child inherits, and the children's memory
+/// measurement (VmHWM − VmRSS at start) would miss that much.
+bool state_cached(const System& s) {
+  struct stat st;
+  return stat(cache_file(s).c_str(), &st) == 0 &&
+         static_cast<std::uint64_t>(st.st_size) == sizeof(std::uint64_t) + s.n * 2 * D * sizeof(double);
+}
+
 bool ensure_state(const System& s) {
-  ParticleStore<D> probe;
-  if (load_state(s, probe)) return true;
+  if (state_cached(s)) return true;
   mkdir(cache_dir().c_str(), 0755);
   std::fprintf(stderr, "  preparing N=%zu phi=%.2f (cached in %s) ...\n", s.n, s.phi, cache_dir().c_str());
   const pid_t pid = fork();
@@ -150,7 +158,7 @@ bool ensure_state(const System& s) {
   }
   int status = 0;
   waitpid(pid, &status, 0);
-  return WIFEXITED(status) && WEXITSTATUS(status) == 0 && load_state(s, probe);
+  return WIFEXITED(status) && WEXITSTATUS(status) == 0 && state_cached(s);
 }
 
 double kinetic_energy(const ParticleStore<D>& p) {

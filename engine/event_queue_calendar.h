@@ -4,11 +4,12 @@
 // Time is cut into buckets of width w. A "year" of B buckets (B a power of two ≥ 2 × slots) holds
 // the near future as unsorted doubly linked lists; later events wait in one overflow list that is
 // redistributed when the year rolls over. Only the bucket containing the earliest events is kept
-// sorted, in a small indexed binary heap with the same (time, slot) key as BinaryHeapQueue, so both
-// queues pop identical sequences. The width adapts to the measured event rate (target: ~2 events
-// per bucket), which matters in the homogeneous cooling state, whose event rate falls by orders of
-// magnitude during a run. This is the structure of Smallenburg's EDMD queue and of Brown's
-// calendar queue (Commun. ACM 31, 1220, 1988).
+// sorted, in a small indexed binary heap (it reads the calendar's slot times, not a copy) with the
+// same (time, slot) key as BinaryHeapQueue, so both queues pop identical sequences. The width
+// adapts to the measured event rate (target: ~2 events per bucket), which matters in the
+// homogeneous cooling state, whose event rate falls by orders of magnitude during a run. This is
+// the structure of Smallenburg's EDMD queue and of Brown's calendar queue (Commun. ACM 31, 1220,
+// 1988).
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -33,7 +34,7 @@ class CalendarQueue {
     prev_.assign(slots, none);
     list_.assign(slots, not_queued);
     time_.assign(slots, never);
-    heap_.reset(slots);
+    heap_.reset_shared(slots, time_);
     count_ = 0;
     in_buckets_ = 0;
     in_overflow_ = 0;
@@ -98,7 +99,7 @@ class CalendarQueue {
     const std::int64_t a = bucket_index(time_[s]);
     if (a <= current_) {
       list_[s] = in_heap;
-      heap_.update(s, time_[s]);
+      heap_.insert(s);
       return;
     }
     const std::uint32_t where = a < year_ + static_cast<std::int64_t>(mask_ + 1)
@@ -128,7 +129,7 @@ class CalendarQueue {
     for (Slot s = head_[where]; s != none;) {
       const Slot nxt = next_[s];
       list_[s] = in_heap;
-      heap_.update(s, time_[s]);
+      heap_.insert(s);
       s = nxt;
       ++n;
     }
@@ -193,7 +194,7 @@ class CalendarQueue {
       queued.push_back(s);
       t_min = std::min(t_min, time_[s]);
     }
-    heap_.reset(time_.size());
+    heap_.reset_shared(time_.size(), time_);
     std::fill(head_.begin(), head_.end(), none);
     width_ = new_width;
     current_ = bucket_index(t_min);

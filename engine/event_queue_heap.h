@@ -15,19 +15,34 @@ class BinaryHeapQueue {
   static constexpr std::uint32_t absent = 0xFFFFFFFFu;
 
   void reset(std::size_t slots, double /*event_spacing_hint*/ = 0.0) {
-    heap_.clear();
-    heap_.reserve(slots);
     time_.assign(slots, never);
-    position_.assign(slots, absent);
+    reset_indices(slots, time_.data());
   }
 
-  std::size_t slots() const { return time_.size(); }
+  /// As reset, but the slot times live in `times` (size ≥ slots), owned and written by the caller:
+  /// the calendar queue's current-bucket heap reads the calendar's own times instead of keeping a
+  /// second copy of every slot's time (8 bytes per particle). Only insert, remove, top and
+  /// top_time may be used then, and a queued slot's time must not change while it is queued.
+  void reset_shared(std::size_t slots, const std::vector<double>& times) {
+    time_.clear();
+    time_.shrink_to_fit();
+    reset_indices(slots, times.data());
+  }
+
+  std::size_t slots() const { return position_.size(); }
   bool empty() const { return heap_.empty(); }
   std::size_t size() const { return heap_.size(); }
   Slot top() const { return heap_.front(); }
-  double top_time() const { return heap_.empty() ? never : time_[heap_.front()]; }
-  double time_of(Slot s) const { return time_[s]; }
+  double top_time() const { return heap_.empty() ? never : times_[heap_.front()]; }
+  double time_of(Slot s) const { return times_[s]; }
   bool contains(Slot s) const { return position_[s] != absent; }
+
+  /// Queues slot s, which must not be queued, at its current time.
+  void insert(Slot s) {
+    position_[s] = static_cast<std::uint32_t>(heap_.size());
+    heap_.push_back(s);
+    sift_up(position_[s]);
+  }
 
   /// Schedules slot s at time t, replacing any earlier entry; t = never removes it.
   void update(Slot s, double t) {
@@ -38,9 +53,7 @@ class BinaryHeapQueue {
     const double old = time_[s];
     time_[s] = t;
     if (position_[s] == absent) {
-      position_[s] = static_cast<std::uint32_t>(heap_.size());
-      heap_.push_back(s);
-      sift_up(position_[s]);
+      insert(s);
     } else if (t < old || (t == old)) {
       sift_up(position_[s]);
     } else {
@@ -54,7 +67,7 @@ class BinaryHeapQueue {
     const Slot last = heap_.back();
     heap_.pop_back();
     position_[s] = absent;
-    time_[s] = never;
+    if (!time_.empty()) time_[s] = never;
     if (last != s) {
       heap_[p] = last;
       position_[last] = p;
@@ -64,7 +77,14 @@ class BinaryHeapQueue {
   }
 
  private:
-  bool before(Slot a, Slot b) const { return time_[a] < time_[b] || (time_[a] == time_[b] && a < b); }
+  void reset_indices(std::size_t slots, const double* times) {
+    heap_.clear();
+    heap_.reserve(slots);  // address space only: pages are touched as the heap grows
+    position_.assign(slots, absent);
+    times_ = times;
+  }
+
+  bool before(Slot a, Slot b) const { return times_[a] < times_[b] || (times_[a] == times_[b] && a < b); }
 
   void sift_up(std::uint32_t p) {
     const Slot s = heap_[p];
@@ -96,8 +116,9 @@ class BinaryHeapQueue {
   }
 
   std::vector<Slot> heap_;
-  std::vector<double> time_;
+  std::vector<double> time_;  ///< own slot times (empty when shared)
   std::vector<std::uint32_t> position_;
+  const double* times_ = nullptr;  ///< time_.data() or the caller's times
 };
 
 }  // namespace grainflow

@@ -54,13 +54,27 @@ struct ParticleStore {
   }
 
   /// Relabels the particles: new particle k is old particle order[k] (order is a permutation).
+  /// In place, cycle by cycle, so that relabelling a large state needs no second copy of it.
   void permute(const std::vector<std::uint32_t>& order) {
-    auto apply = [&](auto& field) {
-      auto old = field;
-      for (std::size_t k = 0; k < order.size(); ++k) field[k] = old[order[k]];
-    };
-    apply(records);
-    apply(last_collision);
+    std::vector<bool> placed(order.size(), false);
+    for (std::size_t start = 0; start < order.size(); ++start) {
+      if (placed[start]) continue;
+      const ParticleRecord<D> first_record = records[start];
+      const double first_clock = last_collision[start];
+      std::size_t k = start;
+      for (;;) {
+        placed[k] = true;
+        const std::size_t from = order[k];
+        if (from == start) {
+          records[k] = first_record;
+          last_collision[k] = first_clock;
+          break;
+        }
+        records[k] = records[from];
+        last_collision[k] = last_collision[from];
+        k = from;
+      }
+    }
   }
 
   void resize(std::size_t n) {

@@ -410,7 +410,7 @@ class Simulation {
     const Vec<D>& vi = p_.velocity(i);
     double best = never;
     EventKind kind = EventKind::none;
-    std::uint32_t aux = 0;
+    std::uint8_t aux = 0;
     for (int k = 0; k < D; ++k) {
       const double lo = grid_.lower(k, c[k]), hi = grid_.upper(k, c[k]);
       const ExitPrediction e =
@@ -418,7 +418,7 @@ class Simulation {
       if (e.delay < best) {
         best = e.delay;
         kind = EventKind::cell_crossing;
-        aux = static_cast<std::uint32_t>(2 * k + (e.direction > 0 ? 1 : 0));
+        aux = static_cast<std::uint8_t>(2 * k + (e.direction > 0 ? 1 : 0));
       }
     }
     const ExitPrediction w = boundary_.wall_delay(xi, vi, settings_.acceleration);
@@ -558,7 +558,7 @@ class Simulation {
   std::vector<Slot> partner_;
   std::vector<std::uint32_t> partner_counter_;
   std::vector<double> collision_time_;  ///< absolute time of i's collision candidate (never: none)
-  std::vector<std::uint32_t> aux_;
+  std::vector<std::uint8_t> aux_;  ///< crossing: 2·axis + (direction > 0); wall: direction > 0
   std::vector<Observer<D>*> collision_observers_, wall_observers_, all_observers_;
   std::uint64_t collisions_ = 0, events_ = 0, elastic_by_tc_ = 0, wall_hits_ = 0;
   std::uint64_t collision_trigger_ = 0;
