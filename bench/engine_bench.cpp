@@ -73,7 +73,7 @@ const System systems[] = {
 /// What a child reports back through its pipe.
 struct Measurement {
   int ok = 0;
-  double collisions = 0, seconds = 0, setup_seconds = 0;
+  double collisions = 0, events = 0, seconds = 0, setup_seconds = 0;
   double start_clock = 0, end_clock = 0;  ///< CLOCK_MONOTONIC, shared by all processes
   double peak_kib = 0, base_kib = 0;      ///< VmHWM of the child; VmRSS before the state was loaded
   double energy_error = 0;                ///< relative; elastic: ΔK/K, HCS: (ΔK + dissipated)/K
@@ -167,6 +167,21 @@ double kinetic_energy(const ParticleStore<D>& p) {
   return k;
 }
 
+/// Runs sim until `target` binary collisions, relabelling the slots along a Morton curve every 20
+/// collisions per particle as `grainflow run` does (inside the timed loop; not with --unsorted).
+template <class Sim>
+void run_until(Sim& sim, std::uint64_t target, std::size_t n) {
+  const std::uint64_t every = 10 * static_cast<std::uint64_t>(n);
+  auto next = [&] { return sort_spatially ? std::min<std::uint64_t>(target, sim.collisions() + every) : target; };
+  sim.set_collision_trigger(next());
+  sim.run([&](auto& s) {
+    if (s.collisions() >= target) return false;
+    s.relabel_spatially();
+    s.set_collision_trigger(next());
+    return true;
+  });
+}
+
 /// Runs `collisions` collisions of s after `ready` (the concurrent mode's start barrier).
 Measurement measure(const System& s, double collisions, const std::function<void()>& ready) {
   Measurement m;
@@ -182,7 +197,6 @@ Measurement measure(const System& s, double collisions, const std::function<void
   const auto target = static_cast<std::uint64_t>(collisions);
   SimulationSettings<D> settings;
   settings.rule.restitution = s.restitution;
-  auto stop = [](auto&) { return false; };
   try {
     if (s.kind == Kind::shear) {
       // As `grainflow run` builds a shear system: lab velocities = streaming + peculiar, γ̇ = 1.
@@ -194,24 +208,24 @@ Measurement measure(const System& s, double collisions, const std::function<void
       const double t0 = monotonic_seconds();
       Simulation<D, LeesEdwardsBoundary<D>> sim(LeesEdwardsBoundary<D>(box, kin.shear_rate), std::move(p), settings);
       const double t1 = monotonic_seconds();
-      sim.set_collision_trigger(target);
-      sim.run(stop);
+      run_until(sim, target, s.n);
       m.end_clock = monotonic_seconds();
       m.start_clock = t1;
       m.setup_seconds = t1 - t0;
       m.collisions = static_cast<double>(sim.collisions());
+      m.events = static_cast<double>(sim.events());
     } else if (s.kind == Kind::elastic) {
       const double k0 = kinetic_energy(p);
       ready();
       const double t0 = monotonic_seconds();
       Simulation<D, PeriodicBoundary<D>> sim(PeriodicBoundary<D>(box), std::move(p), settings);
       const double t1 = monotonic_seconds();
-      sim.set_collision_trigger(target);
-      sim.run(stop);
+      run_until(sim, target, s.n);
       m.end_clock = monotonic_seconds();
       m.start_clock = t1;
       m.setup_seconds = t1 - t0;
       m.collisions = static_cast<double>(sim.collisions());
+      m.events = static_cast<double>(sim.events());
       sim.synchronize();
       m.energy_error = std::abs(kinetic_energy(sim.particles()) - k0) / k0;
     } else {
@@ -229,11 +243,11 @@ Measurement measure(const System& s, double collisions, const std::function<void
         const double t0 = monotonic_seconds();
         Simulation<D, PeriodicBoundary<D>> sim(PeriodicBoundary<D>(box), std::move(p), settings);
         const double t1 = monotonic_seconds();
-        sim.set_collision_trigger(std::min<std::uint64_t>(segment, target - static_cast<std::uint64_t>(done)));
-        sim.run(stop);
+        run_until(sim, std::min<std::uint64_t>(segment, target - static_cast<std::uint64_t>(done)), s.n);
         loop += monotonic_seconds() - t1;
         setup += t1 - t0;
         done += static_cast<double>(sim.collisions());
+        m.events += static_cast<double>(sim.events());
         sim.synchronize();
         worst = std::max(worst, std::abs(kinetic_energy(sim.particles()) + sim.energy_dissipated() - k0) / k0);
         p = sim.particles();
@@ -357,9 +371,9 @@ int main(int argc, char** argv) {
   bool failed = false;
   if (concurrent == 0) {
     std::printf("| system | collisions/s (median of %d) | min–max | wall s (run) | set-up %% | peak RSS MiB | "
-                "bytes/particle | energy error | target | Smallenburg | DynamO |\n",
+                "bytes/particle | events/collision | energy error | target | Smallenburg | DynamO |\n",
                 repeats);
-    std::printf("|---|---|---|---|---|---|---|---|---|---|---|\n");
+    std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|\n");
   } else {
     std::printf("| system | one run: collisions/s | %d at once: machine collisions/s | ratio |\n", concurrent);
     std::printf("|---|---|---|---|\n");
@@ -376,7 +390,7 @@ int main(int argc, char** argv) {
       continue;
     }
     if (concurrent == 0) {
-      std::vector<double> rate, wall, setup, peak, bpp;
+      std::vector<double> rate, wall, setup, peak, bpp, events;
       double worst_energy = 0.0;
       std::string error;
       for (int r = 0; r < repeats; ++r) {
@@ -390,6 +404,7 @@ int main(int argc, char** argv) {
         setup.push_back(m.setup_seconds / m.seconds);
         peak.push_back(m.peak_kib / 1024.0);
         bpp.push_back((m.peak_kib - m.base_kib) * 1024.0 / static_cast<double>(s.n));
+        events.push_back(m.events / m.collisions);
         worst_energy = std::max(worst_energy, m.energy_error);
       }
       if (!error.empty()) {
@@ -405,10 +420,10 @@ int main(int argc, char** argv) {
         std::snprintf(energy, sizeof energy, "%.1e%s", worst_energy, energy_ok ? "" : " FAIL (> 1e-9)");
       else
         std::snprintf(energy, sizeof energy, "(driven)");
-      std::printf("| %s | **%.3f M** | %.3f–%.3f | %.2f | %.1f | %.0f | %.0f | %s | %s | %s | %s |\n", s.name,
+      std::printf("| %s | **%.3f M** | %.3f–%.3f | %.2f | %.1f | %.0f | %.0f | %.2f | %s | %s | %s | %s |\n", s.name,
                   median(rate) / 1e6, *std::min_element(rate.begin(), rate.end()) / 1e6,
                   *std::max_element(rate.begin(), rate.end()) / 1e6, median(wall), 100.0 * median(setup),
-                  median(peak), median(bpp), energy, s.target, s.smallenburg, s.dynamo);
+                  median(peak), median(bpp), median(events), energy, s.target, s.smallenburg, s.dynamo);
     } else {
       std::vector<double> one, machine;
       std::string error;

@@ -15,7 +15,7 @@ namespace grainflow {
 namespace {
 
 constexpr const char* group_name = "/checkpoint";
-constexpr int format_version = 1;
+constexpr int format_version = 2;
 
 /// fsync on a path (a file, or a directory to make a rename durable).
 void sync_path(const std::string& path, bool directory) {
@@ -65,6 +65,7 @@ void write_checkpoint(const std::string& path, const CheckpointState& s) {
     write_u64(g.id(), "snapshot_index", s.snapshot_index);
     write_u64(g.id(), "checkpoint_index", s.checkpoint_index);
     write_u64(g.id(), "rebuild_index", s.rebuild_index);
+    write_u64(g.id(), "relabel_index", s.relabel_index);
     write_u64(g.id(), "last_sample_elastic_by_tc", s.last_sample_elastic_by_tc);
     write_u64(g.id(), "last_sample_collisions", s.last_sample_collisions);
     write_u64(g.id(), "samples_written", s.samples_written);
@@ -76,6 +77,8 @@ void write_checkpoint(const std::string& path, const CheckpointState& s) {
     h5::write_double_dataset(g.id(), "last_collision", s.last_collision, {n});
     std::vector<std::int64_t> counter(s.counter.begin(), s.counter.end());
     h5::write_int64_dataset(g.id(), "counter", counter, {n});
+    const std::vector<std::int64_t> label(s.label.begin(), s.label.end());
+    h5::write_int64_dataset(g.id(), "label", label, {n});
     if (H5Fflush(file.id(), H5F_SCOPE_GLOBAL) < 0) throw h5::Error("cannot flush '" + temporary + "'");
   } catch (const h5::Error& e) {
     std::remove(temporary.c_str());
@@ -119,6 +122,7 @@ CheckpointState read_checkpoint(const std::string& path) {
     s.snapshot_index = read_u64(g.id(), "snapshot_index");
     s.checkpoint_index = read_u64(g.id(), "checkpoint_index");
     s.rebuild_index = read_u64(g.id(), "rebuild_index");
+    s.relabel_index = read_u64(g.id(), "relabel_index");
     s.last_sample_elastic_by_tc = read_u64(g.id(), "last_sample_elastic_by_tc");
     s.last_sample_collisions = read_u64(g.id(), "last_sample_collisions");
     s.samples_written = read_u64(g.id(), "samples_written");
@@ -133,9 +137,18 @@ CheckpointState read_checkpoint(const std::string& path) {
     s.velocity = h5::read_doubles(g.id(), "velocity");
     s.last_collision = h5::read_doubles(g.id(), "last_collision");
     const auto counter = h5::read_int64s(g.id(), "counter");
+    const auto label = h5::read_int64s(g.id(), "label");
     const std::size_t nd = n * static_cast<std::size_t>(s.dimension);
-    if (s.velocity.size() != nd || s.last_collision.size() != n || counter.size() != n)
+    if (s.velocity.size() != nd || s.last_collision.size() != n || counter.size() != n || label.size() != n)
       throw CheckpointError("'" + path + "': the particle datasets disagree on N");
+    std::vector<bool> seen(n, false);
+    s.label.reserve(n);
+    for (std::int64_t l : label) {
+      if (l < 0 || static_cast<std::size_t>(l) >= n || seen[static_cast<std::size_t>(l)])
+        throw CheckpointError("'" + path + "': the particle labels are not a permutation of 0 … N − 1");
+      seen[static_cast<std::size_t>(l)] = true;
+      s.label.push_back(static_cast<std::uint32_t>(l));
+    }
     s.counter.reserve(n);
     for (std::int64_t c : counter) {
       if (c < 0 || c > static_cast<std::int64_t>(UINT32_MAX)) throw CheckpointError("'" + path + "': a collision counter is out of range");

@@ -30,12 +30,15 @@ struct CheckpointState {
   std::vector<double> velocity;        ///< N × D
   std::vector<double> last_collision;  ///< N (TC model clocks; −∞ before a particle's first collision)
   std::vector<std::uint32_t> counter;  ///< N (ParticleStore::counter)
+  /// N: the label (run-file row) of the particle in each slot; the particle arrays above are in slot
+  /// order, which relabel_spatially changes during a run.
+  std::vector<std::uint32_t> label;
   std::string wall_rng;                ///< Rng::state() of the thermal walls (empty: no walls)
   double shear_start_time = 0.0;       ///< LeesEdwardsBoundary construction arguments (time, offset)
   double shear_start_offset = 0.0;
   double shear_offset = 0.0;           ///< δ(time), for information
   // the sampling loop
-  std::uint64_t sample_index = 0, snapshot_index = 0, checkpoint_index = 0, rebuild_index = 0;
+  std::uint64_t sample_index = 0, snapshot_index = 0, checkpoint_index = 0, rebuild_index = 0, relabel_index = 0;
   std::uint64_t last_sample_elastic_by_tc = 0, last_sample_collisions = 0;
   std::uint64_t samples_written = 0, frames_written = 0;  ///< run-file rows at the checkpoint
 

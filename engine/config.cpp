@@ -37,6 +37,9 @@ const KeySpec key_specs[] = {
      "wall-clock seconds between checkpoints, ≥ 0 (0: off; taken at the next sample after a multiple of 10 "
      "collisions per particle)"},
     {"run.check_event_order", "false", "true | false: assert that events are processed in time order"},
+    {"run.relabel_interval", "20",
+     "collisions per particle between reorderings of the particles in memory along a space-filling curve, ≥ 0 "
+     "(0: never; speed only, at N ≳ 10^5; run-file rows keep their particles)"},
     {"output.file", "run.h5", "run file path (H5MD); `-o` overrides"},
     {"output.sample_interval", "1", "collisions per particle between samples, > 0"},
     {"output.snapshot_interval", "0", "collisions per particle between particle snapshots, ≥ 0 (0: first and last)"},
@@ -140,6 +143,7 @@ RunConfig resolve(const po::variables_map& vm) {
   non_negative("run.time", c.time, "t ≥ 0 (0: no time limit)");
   non_negative("run.checkpoint_interval", c.checkpoint_interval, "≥ 0 collisions per particle (0: off)");
   non_negative("run.checkpoint_wall_seconds", c.checkpoint_wall_seconds, "≥ 0 seconds (0: off)");
+  non_negative("run.relabel_interval", c.relabel_interval, "≥ 0 collisions per particle (0: never)");
   const std::string& order = raw["run.check_event_order"];
   if (order == "true" || order == "1") c.check_event_order = true;
   else if (order == "false" || order == "0") c.check_event_order = false;
@@ -184,6 +188,9 @@ RunConfig resolve(const po::variables_map& vm) {
   if (c.checkpoint_interval > 0.0 && tau / c.checkpoint_interval > 1e8)
     reject("run.checkpoint_interval", raw["run.checkpoint_interval"],
            "0 or ≥ run.collisions_per_particle / 10^8 (at most 10^8 checkpoints)");
+  if (c.relabel_interval > 0.0 && tau / c.relabel_interval > 1e8)
+    reject("run.relabel_interval", raw["run.relabel_interval"],
+           "0 or ≥ run.collisions_per_particle / 10^8 (at most 10^8 reorderings)");
   return c;
 }
 

@@ -52,7 +52,10 @@ Vec<D> box_for(const RunConfig& c) {
 }
 
 template <int D>
-Frame make_frame(const SystemView<D>& s, FrameGeometry geometry, double shear_rate, double offset) {
+/// The frame of a view whose slot k holds the particle labelled labels[k]: rows are labels, so a
+/// particle keeps its row through every relabel_spatially.
+Frame make_frame(const SystemView<D>& s, const std::vector<std::uint32_t>& labels, FrameGeometry geometry,
+                 double shear_rate, double offset) {
   Frame f;
   f.dimension = D;
   f.geometry = geometry;
@@ -64,11 +67,13 @@ Frame make_frame(const SystemView<D>& s, FrameGeometry geometry, double shear_ra
   const std::size_t n = s.particles.size();
   f.positions.resize(n * D);
   f.velocities.resize(n * D);
-  for (std::size_t i = 0; i < n; ++i)
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::size_t row = labels[i];
     for (int k = 0; k < D; ++k) {
-      f.positions[i * D + static_cast<std::size_t>(k)] = s.particles.position(i)[k];
-      f.velocities[i * D + static_cast<std::size_t>(k)] = s.particles.velocity(i)[k];
+      f.positions[row * D + static_cast<std::size_t>(k)] = s.particles.position(i)[k];
+      f.velocities[row * D + static_cast<std::size_t>(k)] = s.particles.velocity(i)[k];
     }
+  }
   return f;
 }
 
@@ -122,7 +127,10 @@ RunSummary run_system(const RunConfig& cfg, const RunOptions& opt, Boundary boun
   settings.acceleration = kin.acceleration;
   settings.check_event_order = cfg.check_event_order;
   Simulation<D, Boundary> sim(std::move(boundary), std::move(particles), settings, resume ? resume->time : 0.0);
-  if (resume) sim.restore_counters(resume->counters);
+  if (resume) {
+    sim.restore_counters(resume->counters);
+    sim.restore_labels(resume->label);
+  }
 
   const std::size_t n = static_cast<std::size_t>(cfg.particles);
   const Vec<D> box = sim.boundary().box();
@@ -152,7 +160,8 @@ RunSummary run_system(const RunConfig& cfg, const RunOptions& opt, Boundary boun
   summary.preparation_seconds = preparation_seconds;
   const std::string checkpoint_file = checkpoint_path(summary.output);
   const std::string run_id = resume ? resume->run_id : new_run_id();
-  const Frame layout = make_frame<D>(sim.view(), geometry, kin.shear_rate, offset_of(sim.boundary(), sim.time()));
+  const Frame layout =
+      make_frame<D>(sim.view(), sim.labels(), geometry, kin.shear_rate, offset_of(sim.boundary(), sim.time()));
   if (!resume) {  // left over from an earlier run of this path
     std::filesystem::remove(checkpoint_file);
     std::filesystem::remove(checkpoint_file + ".tmp");
@@ -189,13 +198,14 @@ RunSummary run_system(const RunConfig& cfg, const RunOptions& opt, Boundary boun
 
   const auto target_collisions = static_cast<std::uint64_t>(std::llround(cfg.collisions_per_particle * n / 2.0));
   auto collisions_at = [&](double tau) { return static_cast<std::uint64_t>(std::llround(tau * n / 2.0)); };
-  std::uint64_t sample_index = 0, snapshot_index = 0, checkpoint_index = 1, rebuild_index = 1;
+  std::uint64_t sample_index = 0, snapshot_index = 0, checkpoint_index = 1, rebuild_index = 1, relabel_index = 1;
   std::uint64_t last_tc = 0, last_coll = 0;
   std::uint64_t samples_written = 0, frames_written = 0;
   if (resume) {
     snapshot_index = resume->snapshot_index;
     checkpoint_index = resume->checkpoint_index;
     rebuild_index = resume->rebuild_index;
+    relabel_index = resume->relabel_index;
     last_tc = resume->last_sample_elastic_by_tc;
     last_coll = resume->last_sample_collisions;
     samples_written = resume->samples_written;
@@ -241,7 +251,7 @@ RunSummary run_system(const RunConfig& cfg, const RunOptions& opt, Boundary boun
         cfg.snapshot_interval > 0.0 && tau + 1e-9 >= static_cast<double>(snapshot_index) * cfg.snapshot_interval;
     if (force_snapshot || snapshot_due) {
       writer.append_frame(static_cast<std::int64_t>(s.collisions),
-                          make_frame<D>(s, geometry, kin.shear_rate, offset_of(sim.boundary(), s.time)));
+                          make_frame<D>(s, sim.labels(), geometry, kin.shear_rate, offset_of(sim.boundary(), s.time)));
       ++frames_written;
       while (cfg.snapshot_interval > 0.0 &&
              static_cast<double>(snapshot_index) * cfg.snapshot_interval <= tau + 1e-9)
@@ -281,6 +291,8 @@ RunSummary run_system(const RunConfig& cfg, const RunOptions& opt, Boundary boun
     cp.snapshot_index = snapshot_index;
     cp.checkpoint_index = checkpoint_index;
     cp.rebuild_index = rebuild_index;
+    cp.relabel_index = relabel_index;
+    cp.label = s.labels();
     cp.last_sample_elastic_by_tc = last_tc;
     cp.last_sample_collisions = last_coll;
     cp.samples_written = samples_written;
@@ -293,6 +305,9 @@ RunSummary run_system(const RunConfig& cfg, const RunOptions& opt, Boundary boun
   // A rebuild costs about one prediction per particle; every 10 collisions per particle keeps it
   // to a few per cent of the event loop (measured: rebuilding at every sample of Δτ = 1 costs 60%).
   constexpr double wall_rebuild_interval = 10.0;
+  // Slots are reordered along a Morton curve at the first sample after every run.relabel_interval
+  // collisions per particle (Simulation::relabel_spatially; observers have just closed their
+  // intervals there): at N ≥ 10^5 it keeps the pair tests in cache; it costs one rebuild, ~1%.
 
   if (!resume) sample(sim.view(), true);
   Progress progress("run " + to_string(cfg.geometry) + " N=" + std::to_string(n), cfg.collisions_per_particle,
@@ -321,6 +336,10 @@ RunSummary run_system(const RunConfig& cfg, const RunOptions& opt, Boundary boun
       if (checkpoints_by_wall && s.collisions() >= collisions_at(rebuild_index * wall_rebuild_interval)) {
         rebuild_point = true;
         while (collisions_at(rebuild_index * wall_rebuild_interval) <= s.collisions()) ++rebuild_index;
+      }
+      if (cfg.relabel_interval > 0.0 && s.collisions() >= collisions_at(relabel_index * cfg.relabel_interval)) {
+        while (collisions_at(relabel_index * cfg.relabel_interval) <= s.collisions()) ++relabel_index;
+        s.relabel_spatially();
       }
       if (due_by_collisions || (rebuild_point && seconds_since(last_checkpoint) >= cfg.checkpoint_wall_seconds))
         take_checkpoint(s);

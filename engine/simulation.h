@@ -80,6 +80,8 @@ class Simulation {
     partner_counter_.assign(n, 0);
     collision_time_.assign(n, never);
     aux_.assign(n, 0);
+    labels_.resize(n);
+    for (std::size_t i = 0; i < n; ++i) labels_[i] = static_cast<std::uint32_t>(i);
     for (std::size_t i = 0; i < n; ++i) {
       p_.local_time(i) = now_;
       p_.cell(i) = grid_.linear(grid_.coords_of(p_.position(i)));
@@ -150,6 +152,29 @@ class Simulation {
     window_start_time_ = now_;
     window_start_collisions_ = collisions_;
     window_start_events_ = events_;
+  }
+
+  /// Reorders the slots along a Morton curve of the cells, so that particles close in space are
+  /// close in memory again: they diffuse away from the order of t = 0, and at N ≥ 10^5 the pair
+  /// tests then miss the cache (bench/RESULTS.md: −22% after 30 collisions per particle at
+  /// N = 10^5). Then rebuild()s. Slots are what CollisionRecord, WallRecord and view() index, so call
+  /// this only where no observer holds slot-dependent state (right after every interval closed:
+  /// each particle's flight is flushed to now); labels() maps slots to the labels of t = 0.
+  void relabel_spatially() {
+    synchronize();
+    const std::vector<std::uint32_t> order = spatial_order<D>(p_.positions(), boundary_.box(), settings_.min_cell_side);
+    p_.permute(order);
+    const std::vector<std::uint32_t> old = labels_;
+    for (std::size_t k = 0; k < order.size(); ++k) labels_[k] = old[order[k]];
+    rebuild();
+  }
+
+  /// labels()[slot]: the particle's label (its index at construction, its run-file row).
+  const std::vector<std::uint32_t>& labels() const { return labels_; }
+  /// Continues with the labels of a checkpoint whose particles are in slot order.
+  void restore_labels(const std::vector<std::uint32_t>& labels) {
+    if (labels.size() != p_.size()) throw std::invalid_argument("restore_labels: one label per particle expected");
+    labels_ = labels;
   }
 
   SimulationCounters counters() const {
@@ -558,6 +583,7 @@ class Simulation {
   std::vector<Slot> partner_;
   std::vector<std::uint32_t> partner_counter_;
   std::vector<double> collision_time_;  ///< absolute time of i's collision candidate (never: none)
+  std::vector<std::uint32_t> labels_;  ///< label of the particle in each slot (relabel_spatially)
   std::vector<std::uint8_t> aux_;  ///< crossing: 2·axis + (direction > 0); wall: direction > 0
   std::vector<Observer<D>*> collision_observers_, wall_observers_, all_observers_;
   std::uint64_t collisions_ = 0, events_ = 0, elastic_by_tc_ = 0, wall_hits_ = 0;

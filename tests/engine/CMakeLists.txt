@@ -24,6 +24,7 @@ target_link_libraries(grainflow_engine_physics_tests PRIVATE grainflow_engine gr
 grainflow_add_tests(grainflow_reliability_unit_tests unit
   reliability_input_test.cpp
   reliability_determinism_test.cpp
+  relabel_test.cpp
 )
 target_link_libraries(grainflow_reliability_unit_tests PRIVATE grainflow_engine)
 
