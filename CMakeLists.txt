@@ -29,8 +29,10 @@ if(GRAINFLOW_SANITIZE)
     $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)
   target_link_options(grainflow_options INTERFACE -fsanitize=address,undefined)
 endif()
+include(${PROJECT_SOURCE_DIR}/cmake/GrainflowArch.cmake)
 target_compile_definitions(grainflow_options INTERFACE
-  GRAINFLOW_VERSION="${PROJECT_VERSION}" GRAINFLOW_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  GRAINFLOW_VERSION="${PROJECT_VERSION}" GRAINFLOW_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  GRAINFLOW_MARCH="${GRAINFLOW_MARCH}")
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 

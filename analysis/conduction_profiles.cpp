@@ -178,9 +178,17 @@ ConductionProfiles analyse_conduction(const StripSeries& s, const ConductionOpti
         std::max(out.momentum_balance_error, std::abs(dp - s.force * out.number_density.value[k] * w) / p_mean);
     cumulative_force[k + 1] = cumulative_force[k] + s.force * out.number_density.value[k] * w;
   }
-  if (gamma_max > 0.0) out.energy_balance_error /= gamma_max;
-  if (gamma_total > 0.0)
-    out.total_energy_balance_error = std::abs(q_planes.value.back() - q_planes.value.front() - source_total) / gamma_total;
+  // Relative to the dissipation; where there is none to speak of (e = 1: Γ is round-off, ~1e-17),
+  // relative to the heat flux the walls carry, which the elastic balance q(L) = q(0) conserves.
+  double q_scale = 0.0;
+  for (double q : q_planes.value) q_scale = std::max(q_scale, std::abs(q));
+  const double tiny = 1e-9 * q_scale;
+  out.energy_balance_error /= gamma_max > tiny ? gamma_max : q_scale > 0.0 ? q_scale : 1.0;
+  const double total_scale = gamma_total > tiny ? gamma_total : q_scale > 0.0 ? q_scale : 1.0;
+  out.total_energy_balance_error =
+      std::abs(q_planes.value.back() - q_planes.value.front() - source_total) / total_scale;
+  out.total_energy_balance_sigma =
+      std::hypot(q_planes.standard_error.back(), q_planes.standard_error.front()) / total_scale;
   // P_xx minus the force's hydrostatic part must be uniform
   double residual_mean = 0.0;
   for (std::size_t p = 0; p <= n; ++p) residual_mean += (out.pressure_xx.value[p] - cumulative_force[p]) / (n + 1.0);

@@ -58,8 +58,9 @@ struct ConductionProfiles {
   // exact balances
   double pressure_nonuniformity = 0.0;    ///< max |P_xx(x) − F N(x)/A − P̄| / P̄ over planes (0 without force ⇒ uniform)
   double momentum_balance_error = 0.0;    ///< max |ΔP_xx − F n w| / P̄ over strips
-  double energy_balance_error = 0.0;      ///< max |Δq − (W − Γ)w| / max(|Γ w|) over strips
-  double total_energy_balance_error = 0.0;  ///< |q(L) − q(0) − Σ(W − Γ)w| / Σ Γ w
+  double energy_balance_error = 0.0;      ///< max |Δq − (W − Γ)w| / max(|Γ w|) over strips (/ max |q| when Γ ≈ 0)
+  double total_energy_balance_error = 0.0;  ///< |q(L) − q(0) − Σ(W − Γ)w| / Σ Γ w (/ max |q| when Γ ≈ 0, e = 1)
+  double total_energy_balance_sigma = 0.0;  ///< its statistical error from the two wall fluxes' block errors
   double resolution_change = 0.0;         ///< max |profile(w) − profile(w/2)| / value in the bulk (n and T)
 
   // locations (σ from the cold wall's contact plane origin, i.e. absolute x)

@@ -364,7 +364,10 @@ int main(int argc, char** argv) {
               shell("git -C " GRAINFLOW_SOURCE_DIR " status --porcelain --untracked-files=no 2>/dev/null").empty()
                   ? ""
                   : " (with uncommitted changes)");
-  std::printf("- labels: %s\n", sort_spatially ? "Morton-sorted at t = 0 (spatial_order)" : "as prepared (random)");
+  std::printf("- labels: %s\n", sort_spatially ? "Morton-sorted at t = 0 and every 20 collisions per particle "
+                                                 "(spatial_order, Simulation::relabel_spatially)"
+                                               : "as prepared (random), never relabelled");
+  std::printf("- build: %s\n", *GRAINFLOW_MARCH ? "-O3 -march=" GRAINFLOW_MARCH : "-O3, portable x86-64 (GRAINFLOW_ARCH=portable)");
   std::printf("- load average before the run: %s\n\n", shell("cut -d' ' -f1-3 /proc/loadavg").c_str());
   std::fflush(stdout);
 

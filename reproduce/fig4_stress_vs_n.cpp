@@ -118,10 +118,15 @@ FigureResult make(const FigureContext& ctx, const std::vector<RunSpec>& runs) {
                                      "GD99 " + format(gd.shear_stress, 3) + ", Lun " + format(lun.shear_stress, 3) +
                                          ", MD " + format(at(reference_md_particles), 3)));
   const double last = stress.back(), before_last = stress[stress.size() - 2];
-  double lowest = stress.front(), highest = stress.front();
-  for (double v : stress) {
-    lowest = std::min(lowest, v);
-    highest = std::max(highest, v);
+  // From the reference size on: the smallest boxes carry a finite-size effect that is not clustering
+  // (S* rises 1.8% from N = 108 to 1372 at paper quality, and N = 108 alone scatters by ±1.7% at
+  // quick quality), so they do not enter the consistency check below.
+  const std::size_t plateau_from = static_cast<std::size_t>(
+      std::find(n_axis.begin(), n_axis.end(), double(reference_md_particles)) - n_axis.begin());
+  double plateau_low = stress[plateau_from], plateau_high = stress[plateau_from];
+  for (std::size_t k = plateau_from; k < stress.size(); ++k) {
+    plateau_low = std::min(plateau_low, stress[k]);
+    plateau_high = std::max(plateau_high, stress[k]);
   }
   // The largest system's last frame: is the sheared gas still homogeneous?
   const RunSpec* largest_run = nullptr;
@@ -132,17 +137,11 @@ FigureResult make(const FigureContext& ctx, const std::vector<RunSpec>& runs) {
   const bool homogeneous = d.inhomogeneity < 2.0;
   result.checks.push_back(check_true(
       "the largest sheared system is homogeneous or clustered, as its stress says",
-      homogeneous == (highest - lowest < 0.03 * lowest),
+      homogeneous == (plateau_high - plateau_low < 0.03 * plateau_low),
       "inhomogeneity index of the last frame at N = " + format(n_axis.back(), 5) + ": " + format(d.inhomogeneity, 3) +
-          " (homogeneous < 2); S* spread over all N: " + format(100 * (highest - lowest) / lowest, 2) + "%"));
+          " (homogeneous < 2); S* spread from N = " + format(n_axis[plateau_from], 5) + " on: " +
+          format(100 * (plateau_high - plateau_low) / plateau_low, 2) + "% (clustering: ≥ 3%)"));
   result.checks.push_back(check_close("S* levels off: the last two sizes agree", last, before_last, 0.05));
-  const std::size_t plateau_from = static_cast<std::size_t>(
-      std::find(n_axis.begin(), n_axis.end(), double(reference_md_particles)) - n_axis.begin());
-  double plateau_low = stress[plateau_from], plateau_high = stress[plateau_from];
-  for (std::size_t k = plateau_from; k < stress.size(); ++k) {
-    plateau_low = std::min(plateau_low, stress[k]);
-    plateau_high = std::max(plateau_high, stress[k]);
-  }
   result.notes.push_back(
       "Hrenya 2010 Fig. 4 shows S* rising with N and levelling off, attributed to clusters (Liss & Glasser 2001). "
       "grainflow: S* rises by " + format(100 * (stress[plateau_from] - stress.front()) / stress.front(), 2) +

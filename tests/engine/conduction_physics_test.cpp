@@ -1,6 +1,8 @@
 // Validation case 5 of physics.md §5 and issue 5: bounded conduction between thermal walls.
 #include <catch2/catch.hpp>
 
+#include <numeric>
+
 #include <filesystem>
 
 #include "analysis/conduction_profiles.h"
@@ -61,24 +63,39 @@ TEST_CASE("conduction with a body force: dP_xx/dx = n F", "[physics][conduction]
 
 // Elastic control (physics.md case 5): e = 1, so q is constant and q = −κ∇T with κ the elastic
 // Enskog conductivity at the local φ and T, within 10% (Sonine error ≈ 2.5%, MD against Enskog a few
-// %, statistics). The fitted k is compared with κ averaged over the bulk. T_h/T_c = 1.5: at 1.2 the
-// gradient is so small that k scatters by 8–13% from run to run (measured over 10 runs of this
-// length, seeds 2–6 with and without relabelling: 0.83–1.17, mean 0.944), far more than the fit's
-// own ±1% says; at 1.5 six seeds give 1.044–1.106 (sd 2.2%), so 10% is > 4σ.
+// %, statistics). The fitted k is compared with κ averaged over the bulk, as a mean over 4 seeds:
+// one run's k scatters far more than the fit's own error says (±0.3–0.7%; the strips' errors are
+// correlated by slow modes). Measured over 12 runs of 3000 collisions per particle at T_h/T_c = 1.5
+// (portable and AVX2/FMA builds): k = 1.04–1.17, mean 1.078 = Enskog + 3.3%, sd 3.7% per run; at
+// T_h/T_c = 1.2 it was 8–13% (seeds 2–6: 0.83–1.17). With 4 seeds of 2000 the mean's error is ≈ 2.3%,
+// so 10% is ~3σ beyond the MD value. The elastic energy balance q(L) = q(0) is checked against its
+// own statistical error (the wall fluxes' block errors): per run ~9% of q, i.e. noise-limited.
 TEST_CASE("elastic conduction follows Fourier's law with the Enskog conductivity", "[physics][conduction]") {
-  const auto p = run_conduction("elastic", {"system.particles=3056", "system.packing_fraction=0.1",
-                                            "system.restitution=1", "conduction.hot_temperature=1.5",
-                                            "run.collisions_per_particle=3000"});
-  double kappa = 0.0;
-  int count = 0;
-  for (std::size_t k = 1; k + 1 < p.bulk.size(); ++k) {
-    if (!p.bulk[k]) continue;
-    kappa += p.conductivity_gd99[k];
-    ++count;
+  std::vector<double> fits, kappas;
+  for (int seed = 2; seed <= 5; ++seed) {
+    const auto p = run_conduction("elastic", {"system.particles=3056", "system.packing_fraction=0.1",
+                                              "system.restitution=1", "conduction.hot_temperature=1.5",
+                                              "run.collisions_per_particle=2000",
+                                              "system.seed=" + std::to_string(seed)});
+    double kappa = 0.0;
+    int count = 0;
+    for (std::size_t k = 1; k + 1 < p.bulk.size(); ++k) {
+      if (!p.bulk[k]) continue;
+      kappa += p.conductivity_gd99[k];
+      ++count;
+    }
+    kappas.push_back(kappa / count);
+    fits.push_back(p.flux_laws.fourier.conductivity);
+    INFO("seed " << seed << ": k fitted " << fits.back() << " ± " << p.flux_laws.fourier.conductivity_error
+                 << ", Enskog " << kappas.back() << "; q(L) − q(0) = " << p.total_energy_balance_error << " ± "
+                 << p.total_energy_balance_sigma << " of q");
+    CHECK(p.total_energy_balance_sigma < 0.25);  // the balance check below means something
+    CHECK(p.total_energy_balance_error < 3.0 * p.total_energy_balance_sigma);
   }
-  kappa /= count;
-  const double k_fit = p.flux_laws.fourier.conductivity;
-  INFO("k fitted " << k_fit << " ± " << p.flux_laws.fourier.conductivity_error << ", Enskog " << kappa);
-  CHECK(k_fit == Approx(kappa).epsilon(0.10));
-  CHECK(p.total_energy_balance_error < 0.02);
+  const double k_mean = std::accumulate(fits.begin(), fits.end(), 0.0) / fits.size();
+  const double kappa_mean = std::accumulate(kappas.begin(), kappas.end(), 0.0) / kappas.size();
+  double var = 0.0;
+  for (double k : fits) var += (k - k_mean) * (k - k_mean) / (fits.size() - 1.0);
+  INFO("mean k " << k_mean << " ± " << std::sqrt(var / fits.size()) << " (seed spread), Enskog " << kappa_mean);
+  CHECK(k_mean == Approx(kappa_mean).epsilon(0.10));
 }
