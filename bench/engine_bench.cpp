@@ -58,12 +58,13 @@ struct System {
 };
 
 // Run lengths: long enough that building the Simulation is < 10% of the timed loop and the whole
-// benchmark stays under ~10 minutes.
+// benchmark stays under ~12 minutes; N = 10^6 runs to τ = 22, past one relabelling (τ = 20), so that
+// its peak memory includes the relabelling's.
 const System systems[] = {
     {"elastic N=1e3 phi=0.3", Kind::elastic, 1000, 0.3, 1.0, 3e6, 4e5, ">= 1.2 M", "0.68 M", "0.13 M"},
     {"elastic N=1e4 phi=0.3", Kind::elastic, 10000, 0.3, 1.0, 3e6, 4e5, ">= 1.2 M", "0.61 M", "0.13 M"},
     {"elastic N=1e5 phi=0.3", Kind::elastic, 100000, 0.3, 1.0, 3e6, 6e5, ">= 0.8 M", "0.28 M", "0.080 M"},
-    {"elastic N=1e6 phi=0.3", Kind::elastic, 1000000, 0.3, 1.0, 5e6, 0, ">= 0.6 M", "0.17 M", "0.047 M"},
+    {"elastic N=1e6 phi=0.3", Kind::elastic, 1000000, 0.3, 1.0, 1.1e7, 0, ">= 0.6 M", "0.17 M", "0.047 M"},
     {"elastic N=1e5 phi=0.5", Kind::elastic, 100000, 0.5, 1.0, 3e6, 6e5, "-", "-", "-"},
     {"HCS e=0.85 N=1e3", Kind::hcs, 1000, 0.3, 0.85, 3e6, 4e5, "within 20% of elastic", "(none)", "0.11 M"},
     {"shear e=0.85 N=1e3", Kind::shear, 1000, 0.3, 0.85, 3e6, 4e5, "within 20% of elastic", "(none)", "0.058 M"},

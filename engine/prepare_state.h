@@ -75,7 +75,8 @@ ParticleStore<D> prepare_particles(std::size_t n, const Vec<D>& box, double diam
   // Label particles along a space-filling curve of their cells, so that neighbours in space are
   // neighbours in memory (benchmark: +25% collisions/s at N = 10^5). Safe here: nothing has seen
   // the particle order yet.
-  p.permute(spatial_order<D>(p.positions(), box, diameter));
+  p.permute(spatial_order<D>(
+      p.size(), [&](std::size_t i) -> const Vec<D>& { return p.position(i); }, box, diameter));
   for (std::size_t i = 0; i < p.size(); ++i) {
     p.local_time(i) = 0.0;
     p.counter(i) = 0;

@@ -141,7 +141,7 @@ class Simulation {
   void rebuild() {
     synchronize();
     const double pending_time_trigger = queue_.time_of(system_slot_);
-    grid_ = CellGrid<D>(boundary_.box(), settings_.min_cell_side, p_.size());
+    grid_.clear();  // in place: a second grid would add ~15 bytes per particle to the peak
     for (std::size_t i = 0; i < p_.size(); ++i) {
       p_.cell(i) = grid_.linear(grid_.coords_of(p_.position(i)));
       grid_.insert(static_cast<std::int32_t>(i), p_.cell(i));
@@ -162,7 +162,15 @@ class Simulation {
   /// each particle's flight is flushed to now); labels() maps slots to the labels of t = 0.
   void relabel_spatially() {
     synchronize();
-    const std::vector<std::uint32_t> order = spatial_order<D>(p_.positions(), boundary_.box(), settings_.min_cell_side);
+    // The cells in Morton order and each cell's particles as its list holds them: no sort keys
+    // (8 bytes per particle), and the list order is reproduced by a resumed run, since a checkpoint
+    // rebuild()s the grid in both runs.
+    std::vector<std::uint32_t> order;
+    order.reserve(p_.size());
+    grid_.for_each_cell_in_morton_order([&](std::int32_t cell) {
+      for (std::int32_t j = grid_.first(cell); j != CellGrid<D>::none; j = grid_.next(j))
+        order.push_back(static_cast<std::uint32_t>(j));
+    });
     p_.permute(order);
     const std::vector<std::uint32_t> old = labels_;
     for (std::size_t k = 0; k < order.size(); ++k) labels_[k] = old[order[k]];
