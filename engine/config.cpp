@@ -37,9 +37,9 @@ const KeySpec key_specs[] = {
      "wall-clock seconds between checkpoints, ≥ 0 (0: off; taken at the next sample after a multiple of 10 "
      "collisions per particle)"},
     {"run.check_event_order", "false", "true | false: assert that events are processed in time order"},
-    {"run.relabel_interval", "20",
+    {"run.relabel_interval", "0",
      "collisions per particle between reorderings of the particles in memory along a space-filling curve, ≥ 0 "
-     "(0: never; speed only, at N ≳ 10^5; run-file rows keep their particles)"},
+     "(0: never; speed only, measured +0–3% at N = 10^5–10^6; run-file rows keep their particles)"},
     {"output.file", "run.h5", "run file path (H5MD); `-o` overrides"},
     {"output.sample_interval", "1", "collisions per particle between samples, > 0"},
     {"output.snapshot_interval", "0", "collisions per particle between particle snapshots, ≥ 0 (0: first and last)"},

@@ -34,7 +34,7 @@ struct RunConfig {
   /// sample at or after each multiple (samples are the only points without open intervals), so
   /// the effective interval is rounded up to a whole number of output.sample_interval.
   double checkpoint_interval = 0.0;
-  double relabel_interval = 20.0;  ///< collisions per particle between Simulation::relabel_spatially (0: never)
+  double relabel_interval = 0.0;  ///< collisions per particle between Simulation::relabel_spatially (0: never)
   /// Wall-clock seconds between checkpoints (0: off); taken at the first rebuild point after it
   /// elapses. Rebuild points are the first sample after every 10 collisions per particle; the
   /// simulation is rebuilt there whether a checkpoint is due or not, so the trajectory does not

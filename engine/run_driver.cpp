@@ -305,9 +305,10 @@ RunSummary run_system(const RunConfig& cfg, const RunOptions& opt, Boundary boun
   // A rebuild costs about one prediction per particle; every 10 collisions per particle keeps it
   // to a few per cent of the event loop (measured: rebuilding at every sample of Δτ = 1 costs 60%).
   constexpr double wall_rebuild_interval = 10.0;
-  // Slots are reordered along a Morton curve at the first sample after every run.relabel_interval
-  // collisions per particle (Simulation::relabel_spatially; observers have just closed their
-  // intervals there): at N ≥ 10^5 it keeps the pair tests in cache; it costs one rebuild, ~1%.
+  // With run.relabel_interval > 0 the slots are reordered along a Morton curve at the first sample
+  // after every multiple (Simulation::relabel_spatially; observers have just closed their intervals
+  // there). Off by default: with the engine's prefetching it gains 0–3% at N = 10^5–10^6
+  // (bench/RESULTS.md) and costs one rebuild each time.
 
   if (!resume) sample(sim.view(), true);
   Progress progress("run " + to_string(cfg.geometry) + " N=" + std::to_string(n), cfg.collisions_per_particle,

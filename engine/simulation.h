@@ -155,9 +155,9 @@ class Simulation {
   }
 
   /// Reorders the slots along a Morton curve of the cells, so that particles close in space are
-  /// close in memory again: they diffuse away from the order of t = 0, and at N ≥ 10^5 the pair
-  /// tests then miss the cache (bench/RESULTS.md: −22% after 30 collisions per particle at
-  /// N = 10^5). Then rebuild()s. Slots are what CollisionRecord, WallRecord and view() index, so call
+  /// close in memory again (they diffuse away from the order of t = 0). With the prefetching of
+  /// scan_neighbourhood this gains only 0–3% at N = 10^5–10^6 (bench/RESULTS.md), so runs do it only
+  /// on request (run.relabel_interval). Then rebuild()s. Slots are what CollisionRecord, WallRecord and view() index, so call
   /// this only where no observer holds slot-dependent state (right after every interval closed:
   /// each particle's flight is flushed to now); labels() maps slots to the labels of t = 0.
   void relabel_spatially() {

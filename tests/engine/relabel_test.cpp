@@ -83,7 +83,7 @@ TEST_CASE("relabelling the slots mid-run changes no collision", "[unit][cells]")
   }
 }
 
-// `grainflow run` relabels every 20 collisions per particle. Frames are written by label: from one
+// `grainflow run` with run.relabel_interval = 20. Frames are written by label: from one
 // snapshot to the next (Δτ = 1, about 0.2 time units) a particle moves ~0.3σ; a row that changed
 // particle at a relabel point would jump by ~L/4 = 4σ on average.
 TEST_CASE("run files keep each particle in its row across relabel points", "[unit][cells]") {
@@ -92,7 +92,7 @@ TEST_CASE("run files keep each particle in its row across relabel points", "[uni
   opt.progress = false;
   opt.output = (dir / "run.h5").string();
   execute_run(parse_config_text("", {"system.particles=3000", "system.restitution=1", "run.collisions_per_particle=45",
-                                     "output.snapshot_interval=1"}),
+                                     "output.snapshot_interval=1", "run.relabel_interval=20"}),
               opt);
   RunFileReader reader(opt.output);
   REQUIRE(reader.frame_count() == 46);

@@ -98,7 +98,8 @@ TEST_CASE("HCS killed with SIGKILL at random moments resumes bit-identically", "
 TEST_CASE("shear (Lees–Edwards offset) and conduction (wall RNG) resume bit-identically", "[physics][reliability]") {
   kill_and_compare("shear",
                    {"system.geometry=shear", "system.particles=300", "system.restitution=0.9",
-                    "run.collisions_per_particle=600", "run.checkpoint_interval=25", "output.snapshot_interval=100"},
+                    "run.collisions_per_particle=600", "run.checkpoint_interval=25", "output.snapshot_interval=100",
+                    "run.relabel_interval=20"},  // checkpoints carry the slot order and labels
                    2, 150.0);
   kill_and_compare("conduction",
                    {"system.geometry=conduction", "system.particles=300", "system.packing_fraction=0.1",
