@@ -12,6 +12,7 @@
 #include "engine/boundary_periodic.h"
 #include "engine/boundary_thermal_walls.h"
 #include "engine/simulation.h"
+#include "tests/engine/collision_sequences.h"
 #include "tests/engine/system_fixture.h"
 
 using namespace grainflow;
@@ -135,11 +136,5 @@ TEST_CASE("relabelling along a space-filling curve changes no collision", "[unit
   for (std::size_t k = 0; k < n; ++k) identity[k] = static_cast<std::uint32_t>(k);
   const auto a = collisions_of<3>(p, box, identity);
   const auto b = collisions_of<3>(relabelled, box, order);  // reported under the original labels
-  REQUIRE(a.size() == b.size());
-  for (std::size_t k = 0; k < a.size(); ++k) {
-    INFO("collision " << k);
-    REQUIRE(std::get<0>(a[k]) == std::get<0>(b[k]));
-    REQUIRE(std::get<1>(a[k]) == std::get<1>(b[k]));
-    REQUIRE(std::get<2>(a[k]) == Approx(std::get<2>(b[k])).epsilon(1e-9));
-  }
+  grainflow::testing::require_same_collisions(a, b);
 }

@@ -11,6 +11,7 @@
 #include "engine/run_driver.h"
 #include "engine/run_file_reader.h"
 #include "engine/simulation.h"
+#include "tests/engine/collision_sequences.h"
 #include "tests/engine/reliability_support.h"
 #include "tests/engine/system_fixture.h"
 
@@ -19,7 +20,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-using Event = std::tuple<std::uint32_t, std::uint32_t, double>;
+using Event = grainflow::testing::CollisionEvent;
 
 /// Collisions after the first `before` ones, as (smaller label, larger label, time), with either a
 /// plain rebuild() or a relabel_spatially() in between.
@@ -72,15 +73,8 @@ TEST_CASE("relabelling the slots mid-run changes no collision", "[unit][cells]")
   std::size_t moved = 0;
   for (std::size_t k = 0; k < labels.size(); ++k) moved += labels[k] != k;
   CHECK(moved > labels.size() / 2);  // 20 collisions per particle scramble the order of t = 0
-  REQUIRE(a.size() == b.size());
-  // chaotic trajectories: the two runs differ only by round-off (the pair roots are computed from
-  // the other partner's side), far below 1e-9 over 1.5 collisions per particle
-  for (std::size_t k = 0; k < a.size(); ++k) {
-    INFO("collision " << k);
-    REQUIRE(std::get<0>(a[k]) == std::get<0>(b[k]));
-    REQUIRE(std::get<1>(a[k]) == std::get<1>(b[k]));
-    REQUIRE(std::get<2>(a[k]) == Approx(std::get<2>(b[k])).epsilon(1e-9));
-  }
+  // the two runs differ only by round-off (pair roots computed from the other partner's side)
+  grainflow::testing::require_same_collisions(a, b);
 }
 
 // `grainflow run` with run.relabel_interval = 20. Frames are written by label: from one

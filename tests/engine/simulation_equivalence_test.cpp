@@ -6,6 +6,7 @@
 
 #include "engine/event_queue_heap.h"
 #include "engine/simulation.h"
+#include "tests/engine/collision_sequences.h"
 #include "tests/engine/system_fixture.h"
 
 using namespace grainflow;
@@ -77,13 +78,7 @@ TEST_CASE("calendar queue and binary heap give identical event sequences", "[uni
 // grow; over ~4 collisions per particle they stay far below 1e-9, which is the bar here.
 TEST_CASE("cell grid finds the same collisions as an all-pairs scan", "[unit][equivalence]") {
   auto compare = [](const auto& fast, const auto& slow) {
-    REQUIRE(fast.events.size() == slow.events.size());
-    for (std::size_t k = 0; k < fast.events.size(); ++k) {
-      INFO("collision " << k);
-      REQUIRE(std::get<0>(fast.events[k]) == std::get<0>(slow.events[k]));
-      REQUIRE(std::get<1>(fast.events[k]) == std::get<1>(slow.events[k]));
-      REQUIRE(std::get<2>(fast.events[k]) == Approx(std::get<2>(slow.events[k])).epsilon(1e-9));
-    }
+    grainflow::testing::require_same_collisions(fast.events, slow.events);
   };
   compare(record<3, PeriodicBoundary<3>, CalendarQueue>(300, 0.3, 0.85, 600),
           record<3, AllPairsPeriodic<3>, CalendarQueue>(300, 0.3, 0.85, 600));
