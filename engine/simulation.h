@@ -14,6 +14,7 @@
 #include <cstdint>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include "engine/cell_grid.h"
@@ -263,16 +264,21 @@ class Simulation {
   /// Finds i's earliest event from now (i must be advanced to now) and schedules it: the earliest
   /// collision with any particle of the neighbour cells becomes i's collision candidate.
   void predict(Slot i) {
-    if (settings_.diameter_growth_rate != 0.0) {
-      predict_with<PairMode::growing>(i);
-    } else if (has_force_) {
-      predict_with<PairMode::forced>(i);
-    } else {
-      predict_with<PairMode::ballistic>(i);
-    }
+    with_pair_mode([&](auto mode) { predict_with<decltype(mode)::value>(i); });
   }
 
+  /// The pair test is compiled once per kind of flight; f receives the run's kind as a type.
   enum class PairMode { ballistic, forced, growing };
+  template <class F>
+  void with_pair_mode(F&& f) {
+    if (settings_.diameter_growth_rate != 0.0) {
+      f(std::integral_constant<PairMode, PairMode::growing>{});
+    } else if (has_force_) {
+      f(std::integral_constant<PairMode, PairMode::forced>{});
+    } else {
+      f(std::integral_constant<PairMode, PairMode::ballistic>{});
+    }
+  }
 
   template <PairMode Mode>
   void predict_with(Slot i) {
@@ -293,13 +299,7 @@ class Simulation {
   /// or is held by the partner, whose own candidate only ever gets earlier between its full scans;
   /// a full scan follows every velocity change and every candidate found stale.
   void predict_after_crossing(Slot i, const Coords& c, int axis, int direction) {
-    if (settings_.diameter_growth_rate != 0.0) {
-      predict_after_crossing_with<PairMode::growing>(i, c, axis, direction);
-    } else if (has_force_) {
-      predict_after_crossing_with<PairMode::forced>(i, c, axis, direction);
-    } else {
-      predict_after_crossing_with<PairMode::ballistic>(i, c, axis, direction);
-    }
+    with_pair_mode([&](auto mode) { predict_after_crossing_with<decltype(mode)::value>(i, c, axis, direction); });
   }
 
   template <PairMode Mode>
@@ -324,10 +324,6 @@ class Simulation {
     Slot partner = 0;
   };
 
-  /// Tests i against every particle of `cell`, whose images sit at x + shift and move with
-  /// v + shift_vx ê_x (the boundary's walk says which). i's image-shifted state is formed once per
-  /// cell, so a pair costs one record read (position, clock, velocity: one cache line), the
-  /// extrapolation of j to now and the contact root.
   /// An occupied cell of a walk: its first particle and the image of its particles.
   struct PendingCell {
     std::int32_t first;
@@ -364,6 +360,10 @@ class Simulation {
     return answered;
   }
 
+  /// Tests i against every particle of `cell`, whose images sit at x + shift and move with
+  /// v + shift_vx ê_x (the boundary's walk says which). i's image-shifted state is formed once per
+  /// cell, so a pair costs one record read (position, clock, velocity: one cache line), the
+  /// extrapolation of j to now and the contact root.
   template <PairMode Mode>
   [[gnu::always_inline]] void scan_cell(Slot i, const PendingCell& cell, Candidate& best) const {
     const ParticleRecord<D>& pi = p_.records[i];
