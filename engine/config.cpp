@@ -3,6 +3,7 @@
 #include <boost/program_options.hpp>
 #include <cerrno>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <limits>
@@ -86,7 +87,41 @@ po::options_description make_description() {
   return desc;
 }
 
-void store_ini(std::istream& in, const po::options_description& desc, po::variables_map& vm, const std::string& origin) {
+/// The first line of an INI text that is neither blank, a comment, a [section] nor key = value,
+/// shown with non-printable bytes escaped (at most 80 of them).
+std::string first_malformed_line(const std::string& text) {
+  std::istringstream in(text);
+  std::string line;
+  int number = 0;
+  while (std::getline(in, line)) {
+    ++number;
+    const std::string t = trim(line);
+    if (t.empty() || t[0] == '#' || t[0] == ';') continue;
+    if (t.front() == '[' && t.back() == ']') continue;
+    if (t.find('=') != std::string::npos && t.find('=') > 0) continue;
+    std::string shown;
+    for (char c : t.substr(0, 80)) {
+      const auto u = static_cast<unsigned char>(c);
+      if (u >= 0x20 && u < 0x7f) {
+        shown += c;
+      } else {
+        char hex[8];
+        std::snprintf(hex, sizeof hex, "\\x%02x", u);
+        shown += hex;
+      }
+    }
+    return "line " + std::to_string(number) + " '" + shown + (t.size() > 80 ? "…" : "") + "'";
+  }
+  return "a line";
+}
+
+// Boost.Program_options' messages substitute the offending text for placeholders such as
+// %invalid_line% and loop for ever when that text contains the placeholder itself (found by the
+// config fuzzer: fuzz/regressions/config/boost_placeholder_loop), so no message of boost's is
+// ever formatted here: what() is not called.
+void store_ini(const std::string& text, const po::options_description& desc, po::variables_map& vm,
+               const std::string& origin) {
+  std::istringstream in(text);
   try {
     po::store(po::parse_config_file(in, desc, false), vm);
   } catch (const po::unknown_option& e) {
@@ -94,8 +129,10 @@ void store_ini(std::istream& in, const po::options_description& desc, po::variab
                       " (see `grainflow run --help` for the list of keys)");
   } catch (const po::multiple_occurrences& e) {
     throw ConfigError("key '" + e.get_option_name() + "' given twice in " + origin);
-  } catch (const po::error& e) {
-    throw ConfigError(origin + ": " + e.what());
+  } catch (const po::invalid_syntax&) {
+    throw ConfigError(origin + ": " + first_malformed_line(text) + " is not of the form key = value");
+  } catch (const po::error&) {
+    throw ConfigError(origin + ": cannot be read as [section] and key = value lines");
   }
 }
 
@@ -245,11 +282,10 @@ RunConfig parse_config_text(const std::string& ini_text, const std::vector<std::
     const auto dot = key.find('.');
     if (dot == std::string::npos)
       throw ConfigError("--set '" + o + "': the key must be section.key (e.g. system.particles=1000)");
-    std::istringstream in("[" + key.substr(0, dot) + "]\n" + key.substr(dot + 1) + "=" + o.substr(eq + 1) + "\n");
-    store_ini(in, desc, vm, "--set " + key);
+    store_ini("[" + key.substr(0, dot) + "]\n" + key.substr(dot + 1) + "=" + o.substr(eq + 1) + "\n", desc, vm,
+              "--set " + key);
   }
-  std::istringstream in(ini_text);
-  store_ini(in, desc, vm, "the configuration file");
+  store_ini(ini_text, desc, vm, "the configuration file");
   return resolve(vm);
 }
 

@@ -51,6 +51,12 @@ TEST_CASE("unknown keys, malformed overrides and missing files are errors", "[un
   CHECK_THROWS_WITH(parse_config_text("", {"system.particles"}), Catch::Contains("section.key=value"));
   CHECK_THROWS_WITH(parse_config_text("", {"particles=5"}), Catch::Contains("section.key"));
   CHECK_THROWS_WITH(load_config("/nonexistent/config.ini", {}), Catch::Contains("cannot read configuration file"));
+  // a malformed line is named; one that holds boost's own placeholder made boost's message loop for
+  // ever (fuzzer finding, fuzz/regressions/config/boost_placeholder_loop)
+  CHECK_THROWS_WITH(parse_config_text("[system]\nparticles = 5\nnot a key\n", {}),
+                    Catch::Contains("line 3 'not a key' is not of the form key = value"));
+  CHECK_THROWS_WITH(parse_config_text("`]%invalid_line%\x01\n", {}),
+                    Catch::Contains("line 1 '`]%invalid_line%\\x01'"));
 }
 
 TEST_CASE("of two --set for the same key the later wins", "[unit][config]") {
