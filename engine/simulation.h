@@ -157,10 +157,11 @@ class Simulation {
 
   /// Reorders the slots along a Morton curve of the cells, so that particles close in space are
   /// close in memory again (they diffuse away from the order of t = 0). With the prefetching of
-  /// scan_neighbourhood this gains only 0–3% at N = 10^5–10^6 (bench/RESULTS.md), so runs do it only
-  /// on request (run.relabel_interval). Then rebuild()s. Slots are what CollisionRecord, WallRecord and view() index, so call
-  /// this only where no observer holds slot-dependent state (right after every interval closed:
-  /// each particle's flight is flushed to now); labels() maps slots to the labels of t = 0.
+  /// scan_neighbourhood this gains only 0–3% at N = 10^5–10^6 (bench/RESULTS.md), so runs do it
+  /// only on request (run.relabel_interval). Then rebuild()s. Slots are what CollisionRecord,
+  /// WallRecord and view() index, so call this only where no observer holds slot-dependent state
+  /// (right after every interval closed: each particle's flight is flushed to now); labels() maps
+  /// slots to the labels of t = 0.
   void relabel_spatially() {
     synchronize();
     // The cells in Morton order and each cell's particles as its list holds them: no sort keys
@@ -446,8 +447,8 @@ class Simulation {
     std::uint8_t aux = 0;
     for (int k = 0; k < D; ++k) {
       const double lo = grid_.lower(k, c[k]), hi = grid_.upper(k, c[k]);
-      const ExitPrediction e =
-          has_force_ ? interval_exit(xi[k], vi[k], settings_.acceleration[k], lo, hi) : ballistic_exit(xi[k], vi[k], lo, hi);
+      const ExitPrediction e = has_force_ ? interval_exit(xi[k], vi[k], settings_.acceleration[k], lo, hi)
+                                          : ballistic_exit(xi[k], vi[k], lo, hi);
       if (e.delay < best) {
         best = e.delay;
         kind = EventKind::cell_crossing;
