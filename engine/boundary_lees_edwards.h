@@ -75,48 +75,23 @@ class LeesEdwardsBoundary {
   void for_each_neighbour_cell(const CellGrid<D>& grid, const Coords& c, double t, F&& visit) const {
     const int nx = grid.count(0), ny = grid.count(1);
     const double w = grid.width(0);
-    Coords n = c;
-    Vec<D> shift = Vec<D>::Zero();
-    for (int dy = -1; dy <= 1; ++dy) {
-      const int cy = c[1] + dy;
-      int first_x = c[0] - 1, cells_x = 3;
-      double base_x = 0.0, shift_vx = 0.0;
-      if (cy >= ny) {  // image above: bottom-layer particles appear at x + δ
-        base_x = offset(t);
-        first_x = static_cast<int>(std::floor(((c[0] - 1) * w - base_x) / w)) - 1;
-        cells_x = 5;
-        shift_vx = shear_rate_ * box_[1];
-      } else if (cy < 0) {  // image below: top-layer particles appear at x − δ
-        base_x = -offset(t);
-        first_x = static_cast<int>(std::floor(((c[0] - 1) * w - base_x) / w));
-        cells_x = 5;
-        shift_vx = -shear_rate_ * box_[1];
+    const WalkRows rows = neighbourhood_rows<D>(grid, c, false, box_);
+    for (int dy = 0; dy < 3; ++dy) {
+      AxisRow y;
+      y.add(rows.axis[1].part[dy], rows.axis[1].shift[dy]);
+      const int cy = c[1] + dy - 1;
+      if (cy >= 0 && cy < ny) {
+        visit_row_product<D, 3, 1, 3>(rows.axis[0], y, rows.axis[2], 0.0, visit);
+        continue;
       }
-      n[1] = wrap_cell(cy, ny);
-      shift[1] = periodic_shift(cy, ny, box_[1]);
-      // first_x ∈ [−nx − 2, 2 nx − 2] because δ ∈ [0, L_x): the raw x index wraps with a few
-      // branches (an integer division per cell cost 10% of a shear run, callgrind)
-      int periods = 0;
-      while (first_x + nx * periods < 0) ++periods;
-      while (first_x + nx * periods >= nx) --periods;
-      for (int q = 0; q < cells_x; ++q) {
-        int wrapped = first_x + q + nx * periods, whole = -periods;
-        if (wrapped >= nx) {
-          wrapped -= nx;
-          ++whole;
-        }
-        n[0] = wrapped;
-        shift[0] = base_x + whole * box_[0];  // whole periods of L_x
-        if constexpr (D == 3) {
-          for (int dz = -1; dz <= 1; ++dz) {
-            n[2] = wrap_cell(c[2] + dz, grid.count(2));
-            shift[2] = periodic_shift(c[2] + dz, grid.count(2), box_[2]);
-            visit(grid.linear(n), shift, shift_vx);
-          }
-        } else {
-          visit(grid.linear(n), shift, shift_vx);
-        }
-      }
+      // image above: bottom-layer particles appear at x + δ; below: top-layer ones at x − δ
+      const bool above = cy >= ny;
+      const double base_x = above ? offset(t) : -offset(t);
+      const int first_x = static_cast<int>(std::floor(((c[0] - 1) * w - base_x) / w)) - (above ? 1 : 0);
+      const double shift_vx = above ? shear_rate_ * box_[1] : -shear_rate_ * box_[1];
+      AxisRow x;
+      sliding_row(x, grid, first_x, nx, base_x);
+      visit_row_product<D, 5, 1, 3>(x, y, rows.axis[2], shift_vx, visit);
     }
   }
 
@@ -166,6 +141,24 @@ class LeesEdwardsBoundary {
   }
 
  private:
+  /// The 5 cells first_x … first_x + 4 of a sliding row with their shifts base_x + whole periods
+  /// of L_x. first_x ∈ [−nx − 2, 2 nx − 2] because δ ∈ [0, L_x): the raw index wraps with a few
+  /// branches (an integer division per cell cost 10% of a shear run, callgrind).
+  void sliding_row(AxisRow& row, const CellGrid<D>& grid, int first_x, int nx, double base_x) const {
+    int periods = 0;
+    while (first_x + nx * periods < 0) ++periods;
+    while (first_x + nx * periods >= nx) --periods;
+    row.size = 0;
+    for (int q = 0; q < 5; ++q) {
+      int wrapped = first_x + q + nx * periods, whole = -periods;
+      if (wrapped >= nx) {
+        wrapped -= nx;
+        ++whole;
+      }
+      row.add(wrapped * grid.stride(0), base_x + whole * box_[0]);
+    }
+  }
+
   Vec<D> box_;
   double shear_rate_;
   double start_time_, start_offset_;

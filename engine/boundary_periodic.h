@@ -8,13 +8,11 @@
 #include <string>
 
 #include "engine/cell_grid.h"
+#include "engine/cell_stencil.h"
 #include "engine/predict.h"
 #include "engine/random.h"
 
 namespace grainflow {
-
-/// Wraps coordinate `c` of a periodic axis with n cells.
-inline int wrap_cell(int c, int n) { return c < 0 ? c + n : (c >= n ? c - n : c); }
 
 /// Minimum-image component for |r| < L (particles are kept inside the box): a branch, not remainder().
 inline double minimum_image(double r, double length) {
@@ -34,46 +32,6 @@ void cross_periodic_face(const CellGrid<D>& grid, typename CellGrid<D>::Coords& 
   } else if (c[axis] >= grid.count(axis)) {
     c[axis] = 0;
     x[axis] -= box[axis];
-  }
-}
-
-/// Image shift of a neighbour cell along a periodic axis: the cell at raw coordinate `raw` (before
-/// wrapping into [0, n)) holds particles whose image next to the scanning cell is x + shift.
-inline double periodic_shift(int raw, int n, double length) { return raw < 0 ? -length : (raw >= n ? length : 0.0); }
-
-/// Visits the cells of the layer entered after crossing into cell c along `axis` in `direction`
-/// with their image shifts (see for_each_neighbour_cell): the entered coordinate c[axis] +
-/// direction; the other axes take c ± 1 (wrapped; with `walls_along_x`, axis 0 is clipped to the
-/// grid instead and has no images). Shared by every boundary whose entered layer is a plain slab.
-template <int D, class F>
-void for_each_layer_cell(const CellGrid<D>& grid, const typename CellGrid<D>::Coords& c, int axis, int direction,
-                         bool walls_along_x, const Vec<D>& box, F&& visit) {
-  typename CellGrid<D>::Coords n{};
-  Vec<D> shift = Vec<D>::Zero();
-  const int entered = c[axis] + direction;
-  n[axis] = wrap_cell(entered, grid.count(axis));
-  if (!(axis == 0 && walls_along_x)) shift[axis] = periodic_shift(entered, grid.count(axis), box[axis]);
-  const int a = axis == 0 ? 1 : 0, b = axis == D - 1 ? D - 2 : D - 1;  // the axes across the layer
-  for (int da = -1; da <= 1; ++da) {
-    const int ra = c[a] + da;
-    if (a == 0 && walls_along_x) {
-      if (ra < 0 || ra >= grid.count(0)) continue;
-      n[0] = ra;
-    } else {
-      n[a] = wrap_cell(ra, grid.count(a));
-      shift[a] = periodic_shift(ra, grid.count(a), box[a]);
-    }
-    if constexpr (D == 3) {
-      for (int db = -1; db <= 1; ++db) {
-        const int rb = c[b] + db;
-        n[b] = wrap_cell(rb, grid.count(b));
-        shift[b] = periodic_shift(rb, grid.count(b), box[b]);
-        visit(grid.linear(n), shift, 0.0);
-      }
-    } else {
-      (void)b;
-      visit(grid.linear(n), shift, 0.0);
-    }
   }
 }
 
@@ -107,33 +65,8 @@ class PeriodicBoundary {
   /// with ≥ 3 cells per axis the two agree for every pair close enough to touch.
   template <class F>
   void for_each_neighbour_cell(const CellGrid<D>& grid, const Coords& c, double /*t*/, F&& visit) const {
-    // Each axis contributes wrapped coordinate × stride to the linear index (CellGrid::linear) and
-    // one shift component, computed once per axis rather than once per cell.
-    std::array<std::array<std::int32_t, 3>, D> part{};
-    std::array<std::array<double, 3>, D> shift{};
-    std::int32_t stride = 1;
-    for (int k = 0; k < D; ++k) {
-      for (int d = -1; d <= 1; ++d) {
-        part[k][d + 1] = wrap_cell(c[k] + d, grid.count(k)) * stride;
-        shift[k][d + 1] = periodic_shift(c[k] + d, grid.count(k), box_[k]);
-      }
-      stride *= grid.count(k);
-    }
-    Vec<D> s;
-    for (int a = 0; a < 3; ++a) {
-      s[0] = shift[0][a];
-      for (int b = 0; b < 3; ++b) {
-        s[1] = shift[1][b];
-        if constexpr (D == 3) {
-          for (int d = 0; d < 3; ++d) {
-            s[2] = shift[2][d];
-            visit(part[0][a] + part[1][b] + part[2][d], s, 0.0);
-          }
-        } else {
-          visit(part[0][a] + part[1][b], s, 0.0);
-        }
-      }
-    }
+    const WalkRows rows = neighbourhood_rows<D>(grid, c, false, box_);
+    visit_row_product<D, 3, 3, 3>(rows.axis[0], rows.axis[1], rows.axis[2], 0.0, visit);
   }
 
   /// After a particle has entered cell c through a face along `axis` in `direction`: visits the

@@ -45,25 +45,7 @@ class ThermalWallBoundary {
   /// there are no images (cells beyond the walls do not exist).
   template <class F>
   void for_each_neighbour_cell(const CellGrid<D>& grid, const Coords& c, double /*t*/, F&& visit) const {
-    Coords n = c;
-    Vec<D> shift = Vec<D>::Zero();
-    for (int dx = -1; dx <= 1; ++dx) {
-      n[0] = c[0] + dx;
-      if (n[0] < 0 || n[0] >= grid.count(0)) continue;
-      for (int dy = -1; dy <= 1; ++dy) {
-        n[1] = wrap_cell(c[1] + dy, grid.count(1));
-        shift[1] = periodic_shift(c[1] + dy, grid.count(1), box_[1]);
-        if constexpr (D == 3) {
-          for (int dz = -1; dz <= 1; ++dz) {
-            n[2] = wrap_cell(c[2] + dz, grid.count(2));
-            shift[2] = periodic_shift(c[2] + dz, grid.count(2), box_[2]);
-            visit(grid.linear(n), shift, 0.0);
-          }
-        } else {
-          visit(grid.linear(n), shift, 0.0);
-        }
-      }
-    }
+    visit_rows<D>(neighbourhood_rows<D>(grid, c, true, box_), 0.0, visit);
   }
 
   /// The far layer of c's neighbourhood after entering c along `axis` (cells beyond the walls do

@@ -29,6 +29,7 @@ class CellGrid {
       count_[k] = static_cast<int>(std::floor(box[k] / min_side));
       if (count_[k] < 1) count_[k] = 1;
       width_[k] = box[k] / count_[k];
+      stride_[k] = static_cast<std::int32_t>(total_);
       total_ *= static_cast<std::size_t>(count_[k]);
     }
     head_.assign(total_, none);
@@ -36,6 +37,8 @@ class CellGrid {
   }
 
   int count(int axis) const { return count_[axis]; }
+  /// What one step along `axis` adds to the linear index (linear() is Σ c[k]·stride(k)).
+  std::int32_t stride(int axis) const { return stride_[axis]; }
   double width(int axis) const { return width_[axis]; }
   std::size_t size() const { return total_; }
 
@@ -115,6 +118,7 @@ class CellGrid {
   Vec<D> box_ = Vec<D>::Ones();
   std::array<int, D> count_{};
   std::array<double, D> width_{};
+  std::array<std::int32_t, D> stride_{};
   std::size_t total_ = 0;
   std::vector<std::int32_t> head_, next_;
 };
