@@ -4,14 +4,24 @@
 // y = L_y is displaced by δ(t) = γ̇ L_y t (mod L_x) along x and moves with +γ̇ L_y. Particles keep
 // lab-frame velocities; the streaming velocity is u_x = γ̇ (y − L_y/2).
 //
-// Neighbour cells across the y faces slide: a particle in the top (bottom) cell layer scans 5 cells
-// of the bottom (top) layer, chosen for the current δ, which covers every image position for the
-// next w_x/(γ̇ L_y) of time; its prediction horizon is capped there (a "rescan" event), so no
-// collision across the boundary is missed while the offset moves.
+// Sheared cells. Cells are a regular lattice in the sheared coordinate ξ = x − s(t)(y − L_y/2)
+// (and y, z), with the tilt s(t) = γ̇ (t − t_m) running from −s_e/2 to s_e/2 over epoch m
+// (t_m = m s_e/γ̇). The cell faces normal to x move and tilt with the flow, so particles cross them
+// at their peculiar speed: lab-frame cells are crossed at up to γ̇ L_y/2 more, which made a shear
+// run at N = 10^4 cost 3.2 events per collision against 1.75 at rest. Two points in cells that are
+// not neighbours in ξ are ≥ w_x/√(1 + s²) apart, so the 3^D neighbourhood is complete when
+// w_x ≥ σ √(1 + (s_e/2)²). In ξ the Lees–Edwards image of the opposite layer is displaced by
+// δ(t) − s(t) L_y = δ(t_m), constant in an epoch: a particle in the first or last layer scans
+// 4 cells of that image row, and nothing has to be re-scanned while the offset moves. At the end
+// of an epoch the tilt is set back by s_e and every particle is placed and predicted afresh
+// (Simulation's epoch change); positions are kept as the images with ξ ∈ [0, L_x), so that the
+// cell walk's image shifts hold (observers and run files see x outside [0, L_x) by up to
+// s_e L_y / 4: frames wrap them).
 #include <cmath>
 #include <stdexcept>
 #include <string>
 
+#include "engine/boundary_cells.h"
 #include "engine/boundary_periodic.h"
 
 namespace grainflow {
@@ -22,6 +32,10 @@ class LeesEdwardsBoundary {
 
  public:
   using Coords = typename CellGrid<D>::Coords;
+
+  /// The smallest epoch strain s_e the cells are made for: w_x ≥ σ √(1 + (s_e/2)²) = 1.031 σ.
+  /// Larger cells allow larger epochs (attach_grid): fewer epoch changes, more pairs per scan.
+  static constexpr double minimum_epoch_strain = 0.5;
 
   /// `offset_at_start` is δ at `start_time` (0 for a new run; restored on resume).
   LeesEdwardsBoundary(const Vec<D>& box, double shear_rate, double start_time = 0.0, double offset_at_start = 0.0)
@@ -36,17 +50,59 @@ class LeesEdwardsBoundary {
     return d - box_[0] * std::floor(d / box_[0]);
   }
 
-  /// Checks the grid and keeps what the rescan horizon needs.
-  void attach_grid(const CellGrid<D>& grid) {
-    last_layer_ = grid.count(1) - 1;
-    cell_width_x_ = grid.width(0);
-    if (grid.count(0) < 5)
+  /// s(t): the cells' tilt dx/dy at time t in the current epoch.
+  double tilt(double t) const { return shear_rate_ == 0.0 ? 0.0 : shear_rate_ * (t - epoch_ * epoch_length_); }
+  double epoch_strain() const { return epoch_strain_; }
+
+  Vec<D> cell_sides(double min_side) const {
+    Vec<D> sides = Vec<D>::Constant(min_side);
+    sides[0] *= std::sqrt(1.0 + 0.25 * minimum_epoch_strain * minimum_epoch_strain);
+    return sides;
+  }
+
+  /// Checks the grid (built from cell_sides(min_side)) and sets the epoch strain its x side allows.
+  void attach_grid(const CellGrid<D>& grid, double min_side) {
+    nx_ = grid.count(0);
+    ny_ = grid.count(1);
+    width_x_ = grid.width(0);
+    if (grid.count(0) < 4)
       throw std::invalid_argument("box edge L_x = " + std::to_string(box_[0]) +
-                                  " σ is too short for Lees–Edwards cells: need ≥ 5 cells of side ≥ σ (L_x ≥ 5σ)");
+                                  " σ is too short for Lees–Edwards cells: need ≥ 4 cells of side ≥ 1.031 σ "
+                                  "(L_x ≥ 4.2 σ)");
     for (int k = 1; k < D; ++k)
       if (grid.count(k) < 3)
         throw std::invalid_argument("box edge " + std::to_string(box_[k]) +
                                     " σ is too short: need ≥ 3 cells of side ≥ σ (edge ≥ 3σ)");
+    const double ratio = width_x_ / min_side;
+    // 1 − 1e-12: the tilt at an epoch's end carries round-off; the bound must hold with it
+    epoch_strain_ = std::min(1.0, 2.0 * std::sqrt(std::max(ratio * ratio - 1.0, 0.0)) * (1.0 - 1e-12));
+    epoch_length_ = shear_rate_ == 0.0 ? never : epoch_strain_ / std::abs(shear_rate_);
+  }
+
+  /// The epoch containing t (Simulation::rebuild, construction). A function of t only, so that a
+  /// run and its resumption from a checkpoint at t use the same cells.
+  void start_epoch(double t) {
+    epoch_ = shear_rate_ == 0.0 ? 0.0 : std::floor(t / epoch_length_ + 0.5);
+  }
+  void next_epoch() { epoch_ += 1.0; }
+  /// When the tilt reaches s_e/2 and the cells must be set back.
+  double epoch_end() const { return shear_rate_ == 0.0 ? never : (epoch_ + 0.5) * epoch_length_; }
+
+  /// The cell of x at time t; x is moved by whole periods of L_x to the image with ξ ∈ [0, L_x).
+  Coords place(const CellGrid<D>& grid, Vec<D>& x, double t) const {
+    Coords c = grid.coords_of(x);
+    c[0] = wrap_sheared(x, tilt(t));
+    return c;
+  }
+
+  ExitPrediction cell_exit(const CellGrid<D>& grid, const Coords& c, int axis, const Vec<D>& x, const Vec<D>& v,
+                           const Vec<D>& g, bool forced, double t) const {
+    if (forced) throw std::logic_error("Lees–Edwards cells do not support a body force");
+    if (axis != 0) return axis_aligned_exit<D>(grid, c, axis, x, v, g, false);
+    // ξ(t + τ) = ξ + (v_x − s v_y − γ̇ (y − L_y/2)) τ − γ̇ v_y τ²: the faces tilt while y changes
+    const double s = tilt(t), height = x[1] - 0.5 * box_[1];
+    return interval_exit(x[0] - s * height, v[0] - s * v[1] - shear_rate_ * height, -2.0 * shear_rate_ * v[1],
+                         grid.lower(0, c[0]), grid.upper(0, c[0]));
   }
 
   void pair(const Vec<D>& ri, const Vec<D>& vi, const Vec<D>& rj, const Vec<D>& vj, double t, Vec<D>& r,
@@ -63,47 +119,44 @@ class LeesEdwardsBoundary {
       r[0] += offset(t);
       v[0] += shear_rate_ * ly;
     }
-    // after the image shift |r_x| < 2 L_x: two branch steps instead of floor() on the pair path
-    r[0] = minimum_image(minimum_image(r[0], box_[0]), box_[0]);
+    // positions lie up to s_e L_y/4 outside [0, L_x): |r_x| may exceed 2 L_x in tall boxes
+    r[0] -= box_[0] * std::floor(r[0] / box_[0] + 0.5);
     for (int k = 2; k < D; ++k) r[k] = minimum_image(r[k], box_[k]);
   }
 
   /// Visits c's neighbour cells as visit(cell, shift, shift_vx), as PeriodicBoundary does; across
   /// the y faces the images are displaced by ±δ(t) along x and move with ±γ̇ L_y (the pair images
-  /// of `pair`), and 5 cells of the opposite layer are visited instead of 3.
+  /// of `pair`), and the 4 cells of the opposite layer whose images overlap c's neighbourhood in ξ
+  /// are visited instead of 3.
   template <class F>
   void for_each_neighbour_cell(const CellGrid<D>& grid, const Coords& c, double t, F&& visit) const {
-    const int nx = grid.count(0), ny = grid.count(1);
-    const double w = grid.width(0);
     const WalkRows rows = neighbourhood_rows<D>(grid, c, false, box_);
     for (int dy = 0; dy < 3; ++dy) {
       AxisRow y;
       y.add(rows.axis[1].part[dy], rows.axis[1].shift[dy]);
       const int cy = c[1] + dy - 1;
-      if (cy >= 0 && cy < ny) {
+      if (cy >= 0 && cy < ny_) {
         visit_row_product<D, 3, 1, 3>(rows.axis[0], y, rows.axis[2], 0.0, visit);
         continue;
       }
-      // image above: bottom-layer particles appear at x + δ; below: top-layer ones at x − δ
-      const bool above = cy >= ny;
-      const double base_x = above ? offset(t) : -offset(t);
-      const int first_x = static_cast<int>(std::floor(((c[0] - 1) * w - base_x) / w)) - (above ? 1 : 0);
-      const double shift_vx = above ? shear_rate_ * box_[1] : -shear_rate_ * box_[1];
+      // image above: bottom-layer particles appear at x + δ (in ξ: + δ − s L_y); below: at x − δ
+      const double sign = cy >= ny_ ? 1.0 : -1.0;
+      const double lab = sign * offset(t), sheared = lab - sign * tilt(t) * box_[1];
+      const int first_x = static_cast<int>(std::floor(((c[0] - 1) * width_x_ - sheared) / width_x_));
       AxisRow x;
-      sliding_row(x, grid, first_x, nx, base_x);
-      visit_row_product<D, 5, 1, 3>(x, y, rows.axis[2], shift_vx, visit);
+      image_row(x, grid, first_x, lab);
+      visit_row_product<D, 4, 1, 3>(x, y, rows.axis[2], sign * shear_rate_ * box_[1], visit);
     }
   }
 
-  /// The far layer of c's neighbourhood after entering c along `axis`, as for a periodic box, when
-  /// neither the old nor the new cell touches the sliding faces; otherwise false (the caller scans
-  /// every neighbour cell: the sliding rows do not shift with the particle).
+  /// The far layer of c's neighbourhood after entering c along `axis`, as for a periodic box (the
+  /// cells are a regular lattice in ξ), when neither the old nor the new cell touches the y faces;
+  /// otherwise false (the caller scans every neighbour cell).
   template <class F>
   bool for_each_entered_cell(const CellGrid<D>& grid, const Coords& c, int axis, int direction, double /*t*/,
                              F&& visit) const {
-    const int ny = grid.count(1);
     const int old_y = axis == 1 ? c[1] - direction : c[1];
-    if (c[1] < 1 || c[1] > ny - 2 || old_y < 1 || old_y > ny - 2) return false;
+    if (c[1] < 1 || c[1] > ny_ - 2 || old_y < 1 || old_y > ny_ - 2) return false;
     for_each_layer_cell<D>(grid, c, axis, direction, false, box_, visit);
     return true;
   }
@@ -116,23 +169,16 @@ class LeesEdwardsBoundary {
       c[1] = target < 0 ? grid.count(1) - 1 : 0;
       x[1] -= sign * box_[1];
       x[0] -= sign * offset(t);
-      x[0] -= box_[0] * std::floor(x[0] / box_[0]);
-      if (x[0] >= box_[0]) x[0] = 0.0;  // floor round-off at the upper edge
       v[0] -= sign * shear_rate_ * box_[1];
-      c[0] = grid.coords_of(x)[0];
+      c[0] = wrap_sheared(x, tilt(t));
       return;
     }
+    // along x the cells wrap with ξ, by whole periods; along y ξ is continuous inside the box
     cross_periodic_face<D>(grid, c, axis, direction, x, box_);
   }
 
   ExitPrediction wall_delay(const Vec<D>&, const Vec<D>&, const Vec<D>&) const { return {}; }
   void wall_collide(int, Vec<D>&) {}
-
-  /// Particles in the first or last cell layer re-scan after the offset has slid by one cell.
-  double rescan_delay(const Coords& c, double /*t*/) const {
-    if (c[1] != 0 && c[1] != last_layer_) return never;
-    return cell_width_x_ / (shear_rate_ * box_[1]);
-  }
 
   Vec<D> streaming_velocity(const Vec<D>& x) const {
     Vec<D> u = Vec<D>::Zero();
@@ -141,29 +187,41 @@ class LeesEdwardsBoundary {
   }
 
  private:
-  /// The 5 cells first_x … first_x + 4 of a sliding row with their shifts base_x + whole periods
-  /// of L_x. first_x ∈ [−nx − 2, 2 nx − 2] because δ ∈ [0, L_x): the raw index wraps with a few
-  /// branches (an integer division per cell cost 10% of a shear run, callgrind).
-  void sliding_row(AxisRow& row, const CellGrid<D>& grid, int first_x, int nx, double base_x) const {
-    int periods = 0;
-    while (first_x + nx * periods < 0) ++periods;
-    while (first_x + nx * periods >= nx) --periods;
+  /// Moves x by whole periods of L_x so that ξ = x − s (y − L_y/2) ∈ [0, L_x); returns ξ's cell.
+  int wrap_sheared(Vec<D>& x, double s) const {
+    double xi = x[0] - s * (x[1] - 0.5 * box_[1]);
+    const double periods = std::floor(xi / box_[0]);
+    x[0] -= periods * box_[0];
+    xi -= periods * box_[0];
+    const int cx = static_cast<int>(std::floor(xi / width_x_));
+    return cx < 0 ? 0 : (cx >= nx_ ? nx_ - 1 : cx);  // round-off at ξ = L_x
+  }
+
+  /// The 4 cells first_x … first_x + 3 of an image row with their lab-frame shifts `lab` + whole
+  /// periods of L_x (first_x may lie several periods outside the grid in tall boxes).
+  void image_row(AxisRow& row, const CellGrid<D>& grid, int first_x, double lab) const {
+    int periods = 0;  // a few branches: an integer division per cell cost 10% of a shear run (callgrind)
+    while (first_x + nx_ * periods < 0) ++periods;
+    while (first_x + nx_ * periods >= nx_) --periods;
     row.size = 0;
-    for (int q = 0; q < 5; ++q) {
-      int wrapped = first_x + q + nx * periods, whole = -periods;
-      if (wrapped >= nx) {
-        wrapped -= nx;
+    for (int q = 0; q < 4; ++q) {
+      int wrapped = first_x + q + nx_ * periods, whole = -periods;
+      if (wrapped >= nx_) {
+        wrapped -= nx_;
         ++whole;
       }
-      row.add(wrapped * grid.stride(0), base_x + whole * box_[0]);
+      row.add(wrapped * grid.stride(0), lab + whole * box_[0]);
     }
   }
 
   Vec<D> box_;
   double shear_rate_;
   double start_time_, start_offset_;
-  int last_layer_ = -1;
-  double cell_width_x_ = 1.0;
+  int nx_ = 0, ny_ = 0;
+  double width_x_ = 1.0;
+  double epoch_strain_ = minimum_epoch_strain;
+  double epoch_length_ = never;
+  double epoch_ = 0.0;  ///< m, as a double: t_m = m·epoch_length_ without an integer conversion
 };
 
 }  // namespace grainflow

@@ -7,6 +7,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "engine/boundary_cells.h"
 #include "engine/cell_grid.h"
 #include "engine/cell_stencil.h"
 #include "engine/predict.h"
@@ -36,7 +37,7 @@ void cross_periodic_face(const CellGrid<D>& grid, typename CellGrid<D>::Coords& 
 }
 
 template <int D>
-class PeriodicBoundary {
+class PeriodicBoundary : public AxisAlignedCells<D> {
  public:
   using Coords = typename CellGrid<D>::Coords;
 
@@ -45,7 +46,7 @@ class PeriodicBoundary {
   const Vec<D>& box() const { return box_; }
 
   /// The grid must have ≥ 3 cells per axis so that the 3^D neighbour cells are distinct.
-  void attach_grid(const CellGrid<D>& grid) const {
+  void attach_grid(const CellGrid<D>& grid, double /*min_side*/) const {
     for (int k = 0; k < D; ++k)
       if (grid.count(k) < 3)
         throw std::invalid_argument("box edge " + std::to_string(box_[k]) +
@@ -91,7 +92,6 @@ class PeriodicBoundary {
   }
   void wall_collide(int /*direction*/, Vec<D>& /*v*/) {}
 
-  double rescan_delay(const Coords& /*c*/, double /*t*/) const { return never; }
 
   Vec<D> streaming_velocity(const Vec<D>& /*x*/) const { return Vec<D>::Zero(); }
 

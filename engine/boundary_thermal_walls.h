@@ -14,7 +14,7 @@
 namespace grainflow {
 
 template <int D>
-class ThermalWallBoundary {
+class ThermalWallBoundary : public AxisAlignedCells<D> {
  public:
   using Coords = typename CellGrid<D>::Coords;
 
@@ -27,7 +27,7 @@ class ThermalWallBoundary {
   Rng& rng() { return rng_; }
   const Rng& rng() const { return rng_; }
 
-  void attach_grid(const CellGrid<D>& grid) {
+  void attach_grid(const CellGrid<D>& grid, double /*min_side*/) {
     for (int k = 1; k < D; ++k)
       if (grid.count(k) < 3)
         throw std::invalid_argument("box edge " + std::to_string(box_[k]) +
@@ -81,7 +81,6 @@ class ThermalWallBoundary {
     for (int k = 1; k < D; ++k) v[k] = scale * rng_.normal();
   }
 
-  double rescan_delay(const Coords&, double) const { return never; }
   Vec<D> streaming_velocity(const Vec<D>&) const { return Vec<D>::Zero(); }
 
  private:

@@ -23,10 +23,14 @@ class CellGrid {
   CellGrid() = default;
 
   /// Grid of floor(L_k / min_side) cells per axis over the box [0, L_k).
-  CellGrid(const Vec<D>& box, double min_side, std::size_t particles) : box_(box) {
+  CellGrid(const Vec<D>& box, double min_side, std::size_t particles)
+      : CellGrid(box, Vec<D>::Constant(min_side), particles) {}
+
+  /// Grid of floor(L_k / min_side_k) cells along each axis k.
+  CellGrid(const Vec<D>& box, const Vec<D>& min_side, std::size_t particles) : box_(box) {
     total_ = 1;
     for (int k = 0; k < D; ++k) {
-      count_[k] = static_cast<int>(std::floor(box[k] / min_side));
+      count_[k] = static_cast<int>(std::floor(box[k] / min_side[k]));
       if (count_[k] < 1) count_[k] = 1;
       width_[k] = box[k] / count_[k];
       stride_[k] = static_cast<std::int32_t>(total_);

@@ -43,7 +43,7 @@ struct SystemView {
   double mass;
 };
 
-enum class EventKind : std::uint8_t { none, collision, cell_crossing, wall, rescan };
+enum class EventKind : std::uint8_t { none, collision, cell_crossing, wall };
 
 template <int D>
 class Observer {

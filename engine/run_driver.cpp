@@ -70,7 +70,9 @@ Frame make_frame(const SystemView<D>& s, const std::vector<std::uint32_t>& label
   for (std::size_t i = 0; i < n; ++i) {
     const std::size_t row = labels[i];
     for (int k = 0; k < D; ++k) {
-      f.positions[row * D + static_cast<std::size_t>(k)] = s.particles.position(i)[k];
+      // into [0, L_k): Lees–Edwards keeps the images of its sheared cells, up to L_y/4 outside
+      const double x = s.particles.position(i)[k], wrapped = x - s.box[k] * std::floor(x / s.box[k]);
+      f.positions[row * D + static_cast<std::size_t>(k)] = wrapped < s.box[k] ? wrapped : 0.0;
       f.velocities[row * D + static_cast<std::size_t>(k)] = s.particles.velocity(i)[k];
     }
   }

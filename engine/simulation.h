@@ -2,7 +2,7 @@
 // The event loop: queue → predict → resolve → notify observers.
 //
 // One event is scheduled per particle (its earliest predicted event: a collision, a cell-face
-// crossing, a wall hit or a forced rescan), plus one system slot for time-based work. A collision
+// crossing or a wall hit), plus one system slot for time-based work. A collision
 // event stores its partner's collision counter; if the partner's velocity has changed since, the
 // event is stale and the particle is simply re-predicted when it surfaces ("lazy invalidation").
 // This is correct because every particle whose trajectory changes re-predicts against all of its
@@ -73,8 +73,9 @@ class Simulation {
     if (n < 2) throw std::invalid_argument("a simulation needs at least 2 particles");
     if (settings_.min_cell_side < settings_.diameter)
       throw std::invalid_argument("cell side must be ≥ the particle diameter");
-    grid_ = CellGrid<D>(boundary_.box(), settings_.min_cell_side, n);
-    boundary_.attach_grid(grid_);
+    grid_ = CellGrid<D>(boundary_.box(), boundary_.cell_sides(settings_.min_cell_side), n);
+    boundary_.attach_grid(grid_, settings_.min_cell_side);
+    boundary_.start_epoch(now_);
     has_force_ = settings_.acceleration.squaredNorm() > 0.0;
     kind_.assign(n, EventKind::none);
     partner_.assign(n, 0);
@@ -83,14 +84,9 @@ class Simulation {
     aux_.assign(n, 0);
     labels_.resize(n);
     for (std::size_t i = 0; i < n; ++i) labels_[i] = static_cast<std::uint32_t>(i);
-    for (std::size_t i = 0; i < n; ++i) {
-      p_.local_time(i) = now_;
-      p_.cell(i) = grid_.linear(grid_.coords_of(p_.position(i)));
-      grid_.insert(static_cast<std::int32_t>(i), p_.cell(i));
-    }
+    for (std::size_t i = 0; i < n; ++i) p_.local_time(i) = now_;
     system_slot_ = static_cast<Slot>(n);
-    queue_.reset(n + 1, initial_event_spacing());
-    for (std::size_t i = 0; i < n; ++i) predict(static_cast<Slot>(i));
+    place_and_predict_all();
     collapse_window_ = std::max<std::uint64_t>(10000, 20 * n);
   }
 
@@ -116,6 +112,13 @@ class Simulation {
       const Slot s = queue_.top();
       const double t = queue_.top_time();
       if (t == never) throw InelasticCollapse("no event is left in the queue: every particle is at rest");
+      if (t >= epoch_end_) {  // the boundary's cells change (sheared cells): every particle anew
+        now_ = epoch_end_;
+        boundary_.next_epoch();
+        synchronize();
+        place_and_predict_all();
+        continue;
+      }
       if (settings_.check_event_order && t < now_)
         throw EventOrderViolation("event at t = " + std::to_string(t) + " after t = " + std::to_string(now_));
       now_ = t;
@@ -141,15 +144,8 @@ class Simulation {
   /// from that checkpoint then execute bit-identical event sequences.
   void rebuild() {
     synchronize();
-    const double pending_time_trigger = queue_.time_of(system_slot_);
-    grid_.clear();  // in place: a second grid would add ~15 bytes per particle to the peak
-    for (std::size_t i = 0; i < p_.size(); ++i) {
-      p_.cell(i) = grid_.linear(grid_.coords_of(p_.position(i)));
-      grid_.insert(static_cast<std::int32_t>(i), p_.cell(i));
-    }
-    queue_.reset(p_.size() + 1, initial_event_spacing());
-    for (std::size_t i = 0; i < p_.size(); ++i) predict(static_cast<Slot>(i));
-    if (pending_time_trigger != never) queue_.update(system_slot_, pending_time_trigger);
+    boundary_.start_epoch(now_);
+    place_and_predict_all();
     window_start_time_ = now_;
     window_start_collisions_ = collisions_;
     window_start_events_ = events_;
@@ -230,6 +226,20 @@ class Simulation {
   double energy_dissipated() const { return energy_dissipated_; }
 
  private:
+  /// Every particle (advanced to now) into its cell and its first event; the system slot keeps its time.
+  void place_and_predict_all() {
+    const double pending_time_trigger = queue_.slots() > system_slot_ ? queue_.time_of(system_slot_) : never;
+    grid_.clear();  // in place: a second grid would add ~15 bytes per particle to the peak
+    for (std::size_t i = 0; i < p_.size(); ++i) {
+      p_.cell(i) = grid_.linear(boundary_.place(grid_, p_.position(i), now_));
+      grid_.insert(static_cast<std::int32_t>(i), p_.cell(i));
+    }
+    queue_.reset(p_.size() + 1, initial_event_spacing());
+    for (std::size_t i = 0; i < p_.size(); ++i) predict(static_cast<Slot>(i));
+    if (pending_time_trigger != never) queue_.update(system_slot_, pending_time_trigger);
+    epoch_end_ = boundary_.epoch_end();
+  }
+
   double initial_event_spacing() const {
     double v2 = 0.0;
     for (const auto& rec : p_.records) v2 += rec.velocity.squaredNorm();
@@ -438,7 +448,7 @@ class Simulation {
     partner_counter_[i] = best.time == never ? 0 : p_.counter(best.partner);
   }
 
-  /// i's event: the earliest of its collision candidate, leaving cell c, a wall and a rescan.
+  /// i's event: the earliest of its collision candidate, leaving cell c and a wall.
   void schedule(Slot i, const Coords& c) {
     const Vec<D>& xi = p_.position(i);
     const Vec<D>& vi = p_.velocity(i);
@@ -446,9 +456,7 @@ class Simulation {
     EventKind kind = EventKind::none;
     std::uint8_t aux = 0;
     for (int k = 0; k < D; ++k) {
-      const double lo = grid_.lower(k, c[k]), hi = grid_.upper(k, c[k]);
-      const ExitPrediction e = has_force_ ? interval_exit(xi[k], vi[k], settings_.acceleration[k], lo, hi)
-                                          : ballistic_exit(xi[k], vi[k], lo, hi);
+      const ExitPrediction e = boundary_.cell_exit(grid_, c, k, xi, vi, settings_.acceleration, has_force_, now_);
       if (e.delay < best) {
         best = e.delay;
         kind = EventKind::cell_crossing;
@@ -460,11 +468,6 @@ class Simulation {
       best = w.delay;
       kind = EventKind::wall;
       aux = w.direction > 0 ? 1 : 0;
-    }
-    const double rescan = boundary_.rescan_delay(c, now_);
-    if (rescan < best) {
-      best = rescan;
-      kind = EventKind::rescan;
     }
     double t = kind == EventKind::none ? never : now_ + best;
     if (collision_time_[i] < t || (collision_time_[i] == t && t != never)) {
@@ -510,10 +513,6 @@ class Simulation {
         predict(i);
         return;
       }
-      case EventKind::rescan:
-        advance(i);
-        predict(i);
-        return;
       case EventKind::none:
         queue_.update(i, never);
         return;
@@ -587,6 +586,7 @@ class Simulation {
   bool has_force_ = false;
   double now_ = 0.0;
   double start_time_ = 0.0;
+  double epoch_end_ = never;  ///< when the boundary's cells next change (never: fixed cells)
   Slot system_slot_ = 0;
   std::vector<EventKind> kind_;
   std::vector<Slot> partner_;

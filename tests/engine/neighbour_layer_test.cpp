@@ -114,9 +114,13 @@ TEST_CASE("after a cell crossing the entered layer completes the neighbourhood",
   const CellGrid<3> g3(Vec<3>(7.0, 6.0, 5.0), 1.0, 0);
   check_layers<3>(PeriodicBoundary<3>(Vec<3>(7.0, 6.0, 5.0)), g3, false);
   check_layers<3>(ThermalWallBoundary<3>(Vec<3>(7.0, 6.0, 5.0), 1.0, 1.0, 2.0, 1.0, Rng(1)), g3, true);
+  // Lees–Edwards cells are sheared: the lab-frame adjacency of check_images_adjacent does not apply
+  // to its image rows (the completeness test below checks its geometry pair by pair)
   LeesEdwardsBoundary<3> shear(Vec<3>(7.0, 6.0, 5.0), 0.5);
-  shear.attach_grid(g3);
-  check_layers<3>(shear, g3, false, 3.0);
+  const CellGrid<3> sheared(Vec<3>(7.0, 6.0, 5.0), shear.cell_sides(1.0), 0);
+  shear.attach_grid(sheared, 1.0);
+  shear.start_epoch(0.3);
+  check_layers<3>(shear, sheared, false, 1e9);
   const CellGrid<2> g2(Vec<2>(6.0, 5.0), 1.0, 0);
   check_layers<2>(PeriodicBoundary<2>(Vec<2>(6.0, 5.0)), g2, false);
   check_layers<2>(ThermalWallBoundary<2>(Vec<2>(6.0, 5.0), 1.0, 1.0, 2.0, 1.0, Rng(1)), g2, true);
@@ -137,4 +141,102 @@ TEST_CASE("relabelling along a space-filling curve changes no collision", "[unit
   const auto a = collisions_of<3>(p, box, identity);
   const auto b = collisions_of<3>(relabelled, box, order);  // reported under the original labels
   grainflow::testing::require_same_collisions(a, b);
+}
+
+namespace {
+
+/// Sheared Lees–Edwards cells, pair by pair: at times spread over several epochs (tilts from −s_e/2
+/// to s_e/2, both ends included), every pair closer than the contact distance (the Lees–Edwards
+/// minimum image of `pair`) is visited by the walk of the first particle's cell, at an image that
+/// reproduces that separation. This is the geometric claim the sheared cells rest on:
+/// w_x ≥ σ √(1 + (s_e/2)²) and the 4-cell image rows.
+template <int D>
+void check_sheared_cells_complete(const Vec<D>& box, double shear_rate) {
+  LeesEdwardsBoundary<D> b(box, shear_rate, 0.0, 0.37 * box[0]);
+  const CellGrid<D> grid(box, b.cell_sides(1.0), 0);
+  b.attach_grid(grid, 1.0);
+  REQUIRE(b.epoch_strain() >= LeesEdwardsBoundary<D>::minimum_epoch_strain);
+  Rng rng(11);
+  const double epoch = b.epoch_strain() / std::abs(shear_rate);
+  std::size_t close_pairs = 0, image_row_pairs = 0;
+  for (int sample = 0; sample < 60; ++sample) {
+    // the epochs' ends (largest tilt) and random times in between
+    double t = sample % 3 == 0 ? (sample / 3 + 0.5) * epoch * (1.0 - 1e-12) : 9.0 * epoch * rng.uniform();
+    b.start_epoch(t);
+    CHECK(std::abs(b.tilt(t)) <= 0.5 * b.epoch_strain() * (1.0 + 1e-9));
+    std::vector<Vec<D>> x(300);
+    std::vector<std::int32_t> cell(x.size());
+    for (std::size_t i = 0; i < x.size(); ++i) {
+      for (int k = 0; k < D; ++k) x[i][k] = box[k] * rng.uniform();
+      cell[i] = grid.linear(b.place(grid, x[i], t));
+    }
+    for (std::size_t i = 0; i < x.size(); ++i) {
+      std::map<std::int32_t, std::vector<Vec<D>>> images;  // cell → shifts visited
+      b.for_each_neighbour_cell(grid, grid.coords(cell[i]), t,
+                                [&](std::int32_t c, const Vec<D>& shift, double) { images[c].push_back(shift); });
+      for (std::size_t j = 0; j < x.size(); ++j) {
+        if (j == i) continue;
+        Vec<D> r, v;
+        b.pair(x[i], Vec<D>::Zero(), x[j], Vec<D>::Zero(), t, r, v);
+        if (r.norm() >= 1.0) continue;
+        ++close_pairs;
+        if (std::abs(x[i][1] - x[j][1]) > 0.5 * box[1]) ++image_row_pairs;
+        bool found = false;
+        for (const Vec<D>& shift : images[cell[j]]) found = found || ((x[i] - x[j] - shift) - r).norm() < 1e-9;
+        CHECK(found);
+      }
+    }
+  }
+  CHECK(close_pairs > 1000);
+  CHECK(image_row_pairs > 50);  // pairs across the sliding faces were tested
+}
+
+/// A sheared system, synchronised every 0.1 collisions per particle: no two particles overlap.
+/// (Six epochs: each ends with every particle placed in the reset cells.)
+/// A collision the sheared cells missed lets the pair pass through each other, overlapping for
+/// about one free flight (≈ 10 samples here), so a systematic miss cannot hide between samples.
+template <int D>
+void check_no_overlap_under_shear(double shear_rate, double restitution) {
+  const std::size_t n = 250;
+  const Vec<D> box = grainflow::testing::cubic_box<D>(n, 0.3);
+  ParticleStore<D> p = grainflow::testing::prepared_periodic<D>(n, 0.3, 17);
+  for (std::size_t i = 0; i < n; ++i) p.velocity(i)[0] += shear_rate * (p.position(i)[1] - 0.5 * box[1]);
+  SimulationSettings<D> settings;
+  settings.rule.restitution = restitution;
+  settings.check_event_order = true;
+  Simulation<D, LeesEdwardsBoundary<D>> sim(LeesEdwardsBoundary<D>(box, shear_rate), std::move(p), settings);
+  const double epoch = sim.boundary().epoch_strain() / shear_rate;
+  double worst = 1.0;
+  int samples = 0;
+  sim.set_collision_trigger(sim.collisions() + n / 20);
+  sim.run([&](auto& s) {
+    const auto& q = s.particles();
+    for (std::size_t i = 0; i < n; ++i)
+      for (std::size_t j = i + 1; j < n; ++j) {
+        Vec<D> r, v;
+        s.boundary().pair(q.position(i), q.velocity(i), q.position(j), q.velocity(j), s.time(), r, v);
+        worst = std::min(worst, r.squaredNorm());
+      }
+    s.set_collision_trigger(s.collisions() + n / 20);
+    return ++samples < 20000 && s.time() < 6.5 * epoch;
+  });
+  INFO("epochs passed: " << sim.time() / epoch << " in " << samples << " samples, closest approach "
+                         << std::sqrt(worst));
+  CHECK(sim.time() > 6.0 * epoch);
+  CHECK(std::sqrt(worst) > 1.0 - 1e-9);
+}
+
+}  // namespace
+
+TEST_CASE("sheared Lees–Edwards cells visit every pair in contact range", "[unit][cells]") {
+  check_sheared_cells_complete<3>(Vec<3>(7.3, 6.1, 5.2), 0.5);
+  check_sheared_cells_complete<3>(Vec<3>(5.1, 14.3, 5.0), -0.7);  // tall: images far outside [0, L_x)
+  check_sheared_cells_complete<3>(Vec<3>(12.04, 12.04, 12.04), 1.0);
+  check_sheared_cells_complete<2>(Vec<2>(6.2, 9.1), 0.8);
+}
+
+TEST_CASE("no overlap arises in sheared systems across many cell epochs", "[unit][cells]") {
+  check_no_overlap_under_shear<3>(2.0, 0.85);
+  check_no_overlap_under_shear<3>(0.5, 0.95);
+  check_no_overlap_under_shear<2>(1.5, 0.9);
 }
