@@ -3,8 +3,10 @@
 add_library(grainflow_analysis STATIC
   clusters.cpp
   conduction_profiles.cpp
+  conduction_replicates.cpp
   density_field.cpp
   flux_law.cpp
+  flux_law_jackknife.cpp
   haff.cpp
   kinetic_theory.cpp
   modes.cpp

@@ -6,6 +6,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "analysis/flux_law_jackknife.h"
 #include "analysis/statistics.h"
 
 namespace grainflow::analysis {
@@ -13,37 +14,28 @@ namespace {
 
 constexpr std::size_t minimum_steady_samples = 10;
 
-/// Mean and block-average error of column c of a rows × columns matrix over rows [first, rows).
-BlockAverage column_average(const std::vector<double>& m, std::size_t columns, std::size_t c, std::size_t first,
-                            std::size_t rows) {
-  std::vector<double> series;
-  series.reserve(rows - first);
-  for (std::size_t r = first; r < rows; ++r) series.push_back(m[r * columns + c]);
-  return block_average(series);
+/// x of the centres of `count` strips of width w from `origin`.
+std::vector<double> strip_centres(double origin, double w, std::size_t count) {
+  std::vector<double> x(count);
+  for (std::size_t k = 0; k < count; ++k) x[k] = origin + (static_cast<double>(k) + 0.5) * w;
+  return x;
 }
 
-/// Profile of strip quantity `m` coarsened by `factor` (mean of the sub-strips).
-Profile strip_profile(const std::vector<double>& m, std::size_t strips, std::size_t factor, std::size_t first,
-                      std::size_t rows, double origin, double fine_width) {
+/// Strip quantity `m` over rows [first, rows), coarsened by `factor` (mean of the sub-strips).
+SteadySamples strip_samples(const std::vector<double>& m, std::size_t strips, std::size_t factor, std::size_t first,
+                            std::size_t rows) {
   const std::size_t coarse = strips / factor;
-  std::vector<double> combined((rows - first) * coarse, 0.0);
+  SteadySamples out{rows - first, coarse, std::vector<double>((rows - first) * coarse, 0.0)};
   for (std::size_t r = first; r < rows; ++r)
     for (std::size_t k = 0; k < coarse * factor; ++k)
-      combined[(r - first) * coarse + k / factor] += m[r * strips + k] / static_cast<double>(factor);
-  Profile p;
-  for (std::size_t k = 0; k < coarse; ++k) {
-    const BlockAverage b = column_average(combined, coarse, k, 0, rows - first);
-    p.position.push_back(origin + (static_cast<double>(k) + 0.5) * fine_width * static_cast<double>(factor));
-    p.value.push_back(b.mean);
-    p.standard_error.push_back(b.standard_error);
-  }
-  return p;
+      out.values[(r - first) * coarse + k / factor] += m[r * strips + k] / static_cast<double>(factor);
+  return out;
 }
 
 /// Temperature of coarse strips must be occupancy-weighted: T = Σ n_k T_k / Σ n_k.
-Profile temperature_profile(const StripSeries& s, std::size_t factor, std::size_t first, double origin) {
+SteadySamples temperature_samples(const StripSeries& s, std::size_t factor, std::size_t first) {
   const std::size_t coarse = s.strips / factor, rows = s.rows();
-  std::vector<double> combined((rows - first) * coarse, 0.0);
+  SteadySamples out{rows - first, coarse, std::vector<double>((rows - first) * coarse, 0.0)};
   for (std::size_t r = first; r < rows; ++r)
     for (std::size_t kc = 0; kc < coarse; ++kc) {
       double nt = 0.0, n = 0.0;
@@ -52,34 +44,37 @@ Profile temperature_profile(const StripSeries& s, std::size_t factor, std::size_
         nt += s.number_density[r * s.strips + k] * s.temperature[r * s.strips + k];
         n += s.number_density[r * s.strips + k];
       }
-      combined[(r - first) * coarse + kc] = n > 0.0 ? nt / n : 0.0;
+      out.values[(r - first) * coarse + kc] = n > 0.0 ? nt / n : 0.0;
     }
-  Profile p;
-  for (std::size_t k = 0; k < coarse; ++k) {
-    const BlockAverage b = column_average(combined, coarse, k, 0, rows - first);
-    p.position.push_back(origin + (static_cast<double>(k) + 0.5) * s.width * static_cast<double>(factor));
-    p.value.push_back(b.mean);
-    p.standard_error.push_back(b.standard_error);
-  }
-  return p;
+  return out;
 }
 
 /// Plane quantity at the coarse strip edges (every factor-th plane), summed over two parts.
-Profile plane_profile(const std::vector<double>& a, const std::vector<double>& b, std::size_t strips,
-                      std::size_t factor, std::size_t first, std::size_t rows, double origin, double fine_width) {
+SteadySamples plane_samples(const std::vector<double>& a, const std::vector<double>& b, std::size_t strips,
+                            std::size_t factor, std::size_t first, std::size_t rows) {
   const std::size_t planes = strips + 1, coarse_planes = strips / factor + 1;
-  std::vector<double> combined((rows - first) * coarse_planes);
+  SteadySamples out{rows - first, coarse_planes, std::vector<double>((rows - first) * coarse_planes)};
   for (std::size_t r = first; r < rows; ++r)
     for (std::size_t p = 0; p < coarse_planes; ++p)
-      combined[(r - first) * coarse_planes + p] = a[r * planes + p * factor] + b[r * planes + p * factor];
-  Profile out;
-  for (std::size_t p = 0; p < coarse_planes; ++p) {
-    const BlockAverage avg = column_average(combined, coarse_planes, p, 0, rows - first);
-    out.position.push_back(origin + static_cast<double>(p * factor) * fine_width);
-    out.value.push_back(avg.mean);
-    out.standard_error.push_back(avg.standard_error);
-  }
+      out.values[(r - first) * coarse_planes + p] = a[r * planes + p * factor] + b[r * planes + p * factor];
   return out;
+}
+
+std::vector<double> plane_positions(double origin, double w, std::size_t count) {
+  std::vector<double> x(count);
+  for (std::size_t p = 0; p < count; ++p) x[p] = origin + static_cast<double>(p) * w;
+  return x;
+}
+
+Profile strip_profile(const std::vector<double>& m, std::size_t strips, std::size_t factor, std::size_t first,
+                      std::size_t rows, double origin, double fine_width) {
+  return block_averaged_profile(strip_samples(m, strips, factor, first, rows),
+                                strip_centres(origin, fine_width * static_cast<double>(factor), strips / factor));
+}
+
+Profile temperature_profile(const StripSeries& s, std::size_t factor, std::size_t first, double origin) {
+  return block_averaged_profile(temperature_samples(s, factor, first),
+                                strip_centres(origin, s.width * static_cast<double>(factor), s.strips / factor));
 }
 
 Profile planes_to_centres(const Profile& planes) {
@@ -147,14 +142,18 @@ ConductionProfiles analyse_conduction(const StripSeries& s, const ConductionOpti
   out.strip_width = s.width * static_cast<double>(f);
   out.steady_from_tau = s.tau[first];
   out.samples = rows - first;
-  out.number_density = strip_profile(s.number_density, s.strips, f, first, rows, s.origin, s.width);
-  out.temperature = temperature_profile(s, f, first, s.origin);
+  const std::vector<double> centres = strip_centres(s.origin, s.width * static_cast<double>(f), s.strips / f);
+  const std::vector<double> planes = plane_positions(s.origin, s.width * static_cast<double>(f), s.strips / f + 1);
+  // n, T and q are kept as samples: the jackknife below re-averages them with one block left out
+  FluxSamples flux_samples{strip_samples(s.number_density, s.strips, f, first, rows), temperature_samples(s, f, first),
+                           plane_samples(s.heat_flux_kinetic, s.heat_flux_collisional, s.strips, f, first, rows)};
+  out.number_density = block_averaged_profile(flux_samples.number_density, centres);
+  out.temperature = block_averaged_profile(flux_samples.temperature, centres);
   out.dissipation_rate = strip_profile(s.dissipation_rate, s.strips, f, first, rows, s.origin, s.width);
   out.force_work = strip_profile(s.force_work, s.strips, f, first, rows, s.origin, s.width);
-  const Profile q_planes = plane_profile(s.heat_flux_kinetic, s.heat_flux_collisional, s.strips, f, first, rows,
-                                         s.origin, s.width);
-  out.pressure_xx = plane_profile(s.pressure_xx_kinetic, s.pressure_xx_collisional, s.strips, f, first, rows,
-                                  s.origin, s.width);
+  const Profile q_planes = block_averaged_profile(flux_samples.heat_flux, planes);
+  out.pressure_xx = block_averaged_profile(
+      plane_samples(s.pressure_xx_kinetic, s.pressure_xx_collisional, s.strips, f, first, rows), planes);
   out.heat_flux = planes_to_centres(q_planes);
   out.temperature_gradient = windowed_gradient(out.temperature, o.gradient_half_window);
   out.density_gradient = windowed_gradient(out.number_density, o.gradient_half_window);
@@ -272,6 +271,26 @@ ConductionProfiles analyse_conduction(const StripSeries& s, const ConductionOpti
     out.flux_laws_with_layers = compare_flux_laws(everything);
     out.mu_at_zero_temperature_gradient = diffusive_heat_at_zero_temperature_gradient(data);
     out.k_at_zero_density_gradient = conductivity_at_zero_density_gradient(data);
+
+    // Jackknife errors: every estimate again from the profiles with one block of steady samples left
+    // out, same gradients, masks and weights; the strips' formal errors ignore their correlations.
+    const FluxProfiles full{out.number_density, out.temperature, out.heat_flux, out.temperature_gradient,
+                            out.density_gradient};
+    out.jackknife_replicates = leave_one_block_out_replicates(flux_samples, full, o.gradient_half_window);
+    out.jackknife_blocks = out.jackknife_replicates.size();
+    FluxLawReplicates bulk_replicates, layer_replicates;
+    for (const FluxProfiles& r : out.jackknife_replicates) {
+      bulk_replicates.push_back(flux_law_data(r, fit_mask));
+      layer_replicates.push_back(flux_law_data(r, everything.bulk));
+    }
+    apply_jackknife(out.flux_laws, bulk_replicates);
+    apply_jackknife(out.flux_laws_with_layers, layer_replicates);
+    if (out.mu_at_zero_temperature_gradient)
+      apply_jackknife(*out.mu_at_zero_temperature_gradient, PointKind::diffusive_heat_at_zero_temperature_gradient,
+                      bulk_replicates);
+    if (out.k_at_zero_density_gradient)
+      apply_jackknife(*out.k_at_zero_density_gradient, PointKind::conductivity_at_zero_density_gradient,
+                      bulk_replicates);
   }
   return out;
 }

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "analysis/conduction_replicates.h"
 #include "analysis/flux_law.h"
 #include "analysis/kinetic_theory.h"
 #include "analysis/profiles.h"
@@ -67,11 +68,17 @@ struct ConductionProfiles {
   std::optional<ZeroCrossing> temperature_minimum;   ///< ∇T = 0 (the crossing nearest the cold side)
   std::optional<ZeroCrossing> density_extremum;      ///< ∇n = 0
   std::optional<ZeroCrossing> heat_flux_zero;        ///< q = 0
-  // flux-law analysis over the bulk
+  // flux-law analysis over the bulk; errors are delete-one-block jackknife errors (error_method),
+  // the formal least-squares ones are kept in *_fit_error / propagated_*
   FluxLawComparison flux_laws;  ///< q = −k∇T against q = −k∇T − μ∇n (AIC), over the bulk
   FluxLawComparison flux_laws_with_layers;  ///< the same fits over every interior strip (Knudsen layers included)
   std::optional<PointCoefficient> mu_at_zero_temperature_gradient;
   std::optional<PointCoefficient> k_at_zero_density_gradient;
+  /// n, T, q, ∇T, ∇n with block b of the steady samples left out (b = 0..B − 1, B = default_block_count,
+  /// the blocks of the profile errors): jackknife any other estimator with jackknife_standard_error.
+  /// Positions and standard errors are the full data's. Empty if no flux laws were fitted.
+  std::vector<FluxProfiles> jackknife_replicates;
+  std::size_t jackknife_blocks = 0;       ///< B (0: no jackknife)
   double navier_stokes_bulk_error = 0.0;  ///< rms |q − q_NS| / rms |q| over the bulk (3D)
   double navier_stokes_layer_error = 0.0; ///< the same inside the Knudsen layers (3D)
 };

@@ -70,16 +70,22 @@ Interpolated interpolate(const Profile& p, std::size_t i, double f) {
                       (p.value[i + 1] - p.value[i]) / dx};
 }
 
-/// coefficient = −q/g at the best-located bulk zero of `vanishing`, with g = `other` gradient.
+/// coefficient = −q/g at the best-located (or nearest to `near`) bulk zero of `vanishing`, with
+/// g = `other` gradient.
 std::optional<PointCoefficient> coefficient_at_zero(const FluxLawData& data, const Profile& vanishing,
-                                                    const Profile& other) {
+                                                    const Profile& other, std::optional<double> near) {
   const std::vector<ZeroCrossing> zeros = zero_crossings(vanishing);
   const ZeroCrossing* best = nullptr;
+  auto better = [&](const ZeroCrossing& z) {
+    if (!best) return true;
+    if (near) return std::abs(z.position - *near) < std::abs(best->position - *near);
+    return z.standard_error < best->standard_error;
+  };
   for (const ZeroCrossing& z : zeros) {
     const std::size_t i = z.left_index;
     if (i + 1 >= vanishing.position.size()) continue;
     if (!data.bulk.empty() && !(data.bulk[i] && data.bulk[i + 1])) continue;
-    if (!best || z.standard_error < best->standard_error) best = &z;
+    if (better(z)) best = &z;
   }
   if (!best) return std::nullopt;
   const std::size_t i = best->left_index;
@@ -89,13 +95,13 @@ std::optional<PointCoefficient> coefficient_at_zero(const FluxLawData& data, con
   if (g.value == 0.0) return std::nullopt;
   PointCoefficient out;
   out.position = best->position;
-  out.position_error = best->standard_error;
+  out.position_error = out.propagated_position_error = best->standard_error;
   out.value = -q.value / g.value;
   // d(−q/g)/dx = −(q' g − q g')/g², for the contribution of the position error.
   const double dvalue_dx = -(q.slope * g.value - q.value * g.slope) / (g.value * g.value);
-  out.standard_error = std::sqrt(std::pow(q.error / g.value, 2) +
-                                 std::pow(q.value * g.error / (g.value * g.value), 2) +
-                                 std::pow(dvalue_dx * best->standard_error, 2));
+  out.standard_error = out.propagated_standard_error =
+      std::sqrt(std::pow(q.error / g.value, 2) + std::pow(q.value * g.error / (g.value * g.value), 2) +
+                std::pow(dvalue_dx * best->standard_error, 2));
   return out;
 }
 
@@ -105,12 +111,21 @@ void check_profiles_for_points(const FluxLawData& data) {
 
 }  // namespace
 
+std::string to_string(ErrorMethod method) {
+  switch (method) {
+    case ErrorMethod::formal: return "formal (least squares)";
+    case ErrorMethod::block_jackknife: return "block jackknife";
+    case ErrorMethod::formal_jackknife_impossible: return "formal (jackknife impossible)";
+  }
+  return "formal (least squares)";
+}
+
 FourierFit fit_fourier_law(const FluxLawData& data) {
   const std::vector<std::size_t> idx = bulk_indices(data, false);
   FourierFit out;
   out.fit = fit_columns(data, idx, false);
   out.conductivity = out.fit.coefficients[0];
-  out.conductivity_error = std::sqrt(out.fit.covariance(0, 0));
+  out.conductivity_error = out.conductivity_fit_error = std::sqrt(out.fit.covariance(0, 0));
   out.akaike = akaike_information_criterion(out.fit);
   out.bayesian = bayesian_information_criterion(out.fit);
   return out;
@@ -123,9 +138,9 @@ TwoCoefficientFit fit_two_coefficient_law(const FluxLawData& data, double collin
   out.fit = fit_columns(data, idx, true);
   out.conductivity = out.fit.coefficients[0];
   out.diffusive_heat = out.fit.coefficients[1];
-  out.conductivity_error = std::sqrt(out.fit.covariance(0, 0));
-  out.diffusive_heat_error = std::sqrt(out.fit.covariance(1, 1));
-  out.correlation = out.fit.correlation(0, 1);
+  out.conductivity_error = out.conductivity_fit_error = std::sqrt(out.fit.covariance(0, 0));
+  out.diffusive_heat_error = out.diffusive_heat_fit_error = std::sqrt(out.fit.covariance(1, 1));
+  out.correlation = out.fit_correlation = out.fit.correlation(0, 1);
   out.condition_number = out.fit.condition_number;
   out.ill_conditioned = !(out.condition_number <= collinearity_threshold);
   out.akaike = akaike_information_criterion(out.fit);
@@ -141,14 +156,16 @@ FluxLawComparison compare_flux_laws(const FluxLawData& data, double collinearity
   return out;
 }
 
-std::optional<PointCoefficient> diffusive_heat_at_zero_temperature_gradient(const FluxLawData& data) {
+std::optional<PointCoefficient> diffusive_heat_at_zero_temperature_gradient(const FluxLawData& data,
+                                                                            std::optional<double> near) {
   check_profiles_for_points(data);
-  return coefficient_at_zero(data, data.temperature_gradient, data.density_gradient);
+  return coefficient_at_zero(data, data.temperature_gradient, data.density_gradient, near);
 }
 
-std::optional<PointCoefficient> conductivity_at_zero_density_gradient(const FluxLawData& data) {
+std::optional<PointCoefficient> conductivity_at_zero_density_gradient(const FluxLawData& data,
+                                                                      std::optional<double> near) {
   check_profiles_for_points(data);
-  return coefficient_at_zero(data, data.density_gradient, data.temperature_gradient);
+  return coefficient_at_zero(data, data.density_gradient, data.temperature_gradient, near);
 }
 
 }  // namespace grainflow::analysis

@@ -3,6 +3,7 @@
 // two-coefficient law q = −k∇T − μ∇n with collinearity diagnostics and model comparison, and point
 // extraction of μ at ∇T = 0 and of k at ∇n = 0 (force-driven case).
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "analysis/profiles.h"
@@ -19,6 +20,22 @@ namespace grainflow::analysis {
 /// T_h/T_c = 1.2 (the elastic control of physics.md §5) κ ≈ 20.
 inline constexpr double default_collinearity_threshold = 10.0;
 
+/// How the standard errors of a flux-law result were obtained.
+enum class ErrorMethod {
+  /// Weighted least squares (fits) or propagation of the strip errors (point coefficients), treating
+  /// the strips as independent. For profiles averaged from one simulation this is too small (4–10×
+  /// measured on elastic conduction): slow hydrodynamic modes move whole profiles together, and the
+  /// gradients are fitted from neighbouring strips.
+  formal,
+  /// Delete-one-block jackknife over the steady samples (flux_law_jackknife.h; analyse_conduction).
+  block_jackknife,
+  /// The jackknife was attempted but some replicate had no estimate (e.g. no bulk zero of the
+  /// gradient): the formal error is reported.
+  formal_jackknife_impossible,
+};
+/// "formal (least squares)", "block jackknife", "formal (jackknife impossible)": for labels.
+std::string to_string(ErrorMethod method);
+
 /// Inputs of the flux-law fits: all profiles on the same strips; `bulk` (e.g. knudsen_bulk_mask)
 /// selects the strips to use (empty = all). If every heat-flux standard error is > 0 the fits are
 /// weighted by 1/σ_q² (absolute errors); otherwise unweighted with errors from the scatter. Errors of
@@ -33,8 +50,10 @@ struct FluxLawData {
 
 /// q = −k ∇T.
 struct FourierFit {
-  double conductivity = 0.0;        ///< k
-  double conductivity_error = 0.0;  ///< standard error of k
+  double conductivity = 0.0;            ///< k
+  double conductivity_error = 0.0;      ///< standard error of k, by error_method
+  double conductivity_fit_error = 0.0;  ///< formal least-squares error √Cov(k) (strips independent)
+  ErrorMethod error_method = ErrorMethod::formal;
   double akaike = 0.0;              ///< AIC (statistics.h)
   double bayesian = 0.0;            ///< BIC
   LinearFit fit;                    ///< design column −∇T
@@ -44,10 +63,14 @@ FourierFit fit_fourier_law(const FluxLawData& data);
 /// q = −k ∇T − μ ∇n with constant k and μ.
 struct TwoCoefficientFit {
   double conductivity = 0.0;          ///< k
-  double conductivity_error = 0.0;
+  double conductivity_error = 0.0;    ///< by error_method
   double diffusive_heat = 0.0;        ///< μ
-  double diffusive_heat_error = 0.0;
-  double correlation = 0.0;           ///< corr(k, μ); → ±1 when ∇n ∝ ∇T
+  double diffusive_heat_error = 0.0;  ///< by error_method
+  double correlation = 0.0;           ///< corr(k, μ), by error_method; → ±1 when ∇n ∝ ∇T
+  double conductivity_fit_error = 0.0;    ///< formal least-squares errors and correlation
+  double diffusive_heat_fit_error = 0.0;
+  double fit_correlation = 0.0;
+  ErrorMethod error_method = ErrorMethod::formal;
   double condition_number = 0.0;      ///< of the column-equilibrated design [−∇T, −∇n]
   bool ill_conditioned = false;       ///< condition_number > threshold: k and μ not separable
   double akaike = 0.0;
@@ -70,17 +93,26 @@ FluxLawComparison compare_flux_laws(const FluxLawData& data,
 /// A coefficient read off at a point where one gradient vanishes.
 struct PointCoefficient {
   double position = 0.0;        ///< x* where the gradient crosses zero
-  double position_error = 0.0;  ///< from zero_crossings
+  double position_error = 0.0;  ///< by error_method
   double value = 0.0;           ///< coefficient
-  double standard_error = 0.0;  ///< from the errors of q, the other gradient and x* (independent)
+  double standard_error = 0.0;  ///< by error_method
+  /// Formal errors: x* from zero_crossings; the value from the errors of q, the other gradient and
+  /// x* taken as independent.
+  double propagated_position_error = 0.0;
+  double propagated_standard_error = 0.0;
+  ErrorMethod error_method = ErrorMethod::formal;
 };
 
 /// μ = −q/(dn/dx) at the zero of dT/dx (physics.md §5.4, force-driven case). q and dn/dx are
 /// interpolated linearly to x*. If several zeros lie in the bulk, the best-located one (smallest
-/// position error) is used. Empty if dT/dx has no zero in the bulk.
-std::optional<PointCoefficient> diffusive_heat_at_zero_temperature_gradient(const FluxLawData& data);
+/// position error) is used, or, if `near` is given, the one nearest to x = near (so that a jackknife
+/// replicate follows the full data's zero rather than a noise pair). Empty if dT/dx has no zero in
+/// the bulk.
+std::optional<PointCoefficient> diffusive_heat_at_zero_temperature_gradient(
+    const FluxLawData& data, std::optional<double> near = std::nullopt);
 
-/// k = −q/(dT/dx) at the zero of dn/dx, interpolated the same way.
-std::optional<PointCoefficient> conductivity_at_zero_density_gradient(const FluxLawData& data);
+/// k = −q/(dT/dx) at the zero of dn/dx, interpolated and chosen the same way.
+std::optional<PointCoefficient> conductivity_at_zero_density_gradient(const FluxLawData& data,
+                                                                      std::optional<double> near = std::nullopt);
 
 }  // namespace grainflow::analysis

@@ -35,13 +35,21 @@ double naive_standard_error(const std::vector<double>& v) {
 
 }  // namespace
 
-BlockAverage block_average(const std::vector<double>& series, std::size_t block_count) {
+BlockPartition block_partition(std::size_t samples, std::size_t block_count) {
   if (block_count < 2) {
     throw std::invalid_argument("block_count must be >= 2, got " + std::to_string(block_count));
   }
-  detail::require_min_size(series.size(), block_count, "series (at least block_count samples)");
-  const std::size_t block_size = series.size() / block_count;
-  const std::size_t first = series.size() - block_size * block_count;
+  detail::require_min_size(samples, block_count, "series (at least block_count samples)");
+  BlockPartition p;
+  p.block_count = block_count;
+  p.block_size = samples / block_count;
+  p.first = samples - p.block_size * block_count;
+  return p;
+}
+
+BlockAverage block_average(const std::vector<double>& series, std::size_t block_count) {
+  const BlockPartition partition = block_partition(series.size(), block_count);
+  const std::size_t block_size = partition.block_size, first = partition.first;
   std::vector<double> means(block_count);
   for (std::size_t b = 0; b < block_count; ++b) {
     means[b] = mean_of(series, first + b * block_size, first + (b + 1) * block_size);
@@ -52,6 +60,25 @@ BlockAverage block_average(const std::vector<double>& series, std::size_t block_
   out.block_count = block_count;
   out.block_size = block_size;
   return out;
+}
+
+double jackknife_covariance(const std::vector<double>& a, const std::vector<double>& c) {
+  detail::require_same_size(a.size(), c.size(), "replicates a", "replicates c");
+  detail::require_min_size(a.size(), 2, "jackknife replicates");
+  for (std::size_t b = 0; b < a.size(); ++b) {
+    if (!std::isfinite(a[b]) || !std::isfinite(c[b])) {
+      throw std::invalid_argument("jackknife replicate " + std::to_string(b) + " is not finite");
+    }
+  }
+  const double n = static_cast<double>(a.size());
+  const double mean_a = mean_of(a, 0, a.size()), mean_c = mean_of(c, 0, c.size());
+  double sum = 0.0;
+  for (std::size_t b = 0; b < a.size(); ++b) sum += (a[b] - mean_a) * (c[b] - mean_c);
+  return (n - 1.0) / n * sum;
+}
+
+double jackknife_standard_error(const std::vector<double>& replicates) {
+  return std::sqrt(jackknife_covariance(replicates, replicates));
 }
 
 std::vector<BlockingLevel> blocking_curve(const std::vector<double>& series) {

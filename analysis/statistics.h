@@ -21,10 +21,33 @@ struct BlockAverage {
   std::size_t block_size = 0;   ///< samples per block
 };
 
+/// How block_average splits a series of `samples` into `block_count` equal contiguous blocks: the
+/// first `first` samples (samples mod block_count, the oldest) are dropped, block b covers
+/// [first + b·block_size, first + (b + 1)·block_size). Shared by everything that must use the same
+/// blocks (block averages, delete-one-block jackknife replicates). Requires block_count ≥ 2 and
+/// samples ≥ block_count.
+struct BlockPartition {
+  std::size_t first = 0;        ///< samples dropped at the start
+  std::size_t block_size = 0;   ///< samples per block
+  std::size_t block_count = 0;  ///< n_b
+};
+BlockPartition block_partition(std::size_t samples, std::size_t block_count = default_block_count);
+
 /// Block average with `block_count` equal blocks; the first (size mod block_count) samples are
 /// dropped so every block has the same length (they are the oldest, most transient ones).
 /// Requires block_count ≥ 2 and series.size() ≥ block_count.
 BlockAverage block_average(const std::vector<double>& series, std::size_t block_count = default_block_count);
+
+/// Delete-one jackknife standard error of an estimator θ from its n leave-one-out replicates θ_b
+/// (θ recomputed with block b left out): σ² = (n − 1)/n Σ_b (θ_b − θ̄)², θ̄ the replicate mean
+/// (Efron & Stein 1981; Quenouille). Over contiguous blocks longer than the correlation time it is
+/// honest for correlated series and for estimators that are non-linear functions of many correlated
+/// means (fits to profiles, ratios), where propagating independent per-value errors is not; its
+/// relative uncertainty is ≈ 1/√(2(n − 1)) like a block average's. Requires n ≥ 2 finite values.
+double jackknife_standard_error(const std::vector<double>& replicates);
+
+/// Jackknife covariance of two estimators from the same replicates: (n − 1)/n Σ_b (a_b − ā)(c_b − c̄).
+double jackknife_covariance(const std::vector<double>& a, const std::vector<double>& c);
 
 /// One level of the Flyvbjerg–Petersen blocking transformation.
 struct BlockingLevel {

@@ -162,21 +162,36 @@ ProfileAnalysis analyze_profiles(const RunFileReader& run, const analysis::Condu
   add_zero(s, "temperature_minimum_x", p.temperature_minimum, "dT/dx = 0");
   add_zero(s, "density_extremum_x", p.density_extremum, "dn/dx = 0");
   add_zero(s, "heat_flux_zero_x", p.heat_flux_zero, "q = 0");
+  // The *_error entries are delete-one-block jackknife errors (analysis/flux_law_jackknife.h); the
+  // formal ones, which treat the strips as independent and come out several times smaller, beside them.
   const auto& f = p.flux_laws;
+  const std::string jackknife = analysis::to_string(f.fourier.error_method) + " standard error (" +
+                                std::to_string(p.jackknife_blocks) + " blocks of the steady samples)";
+  const std::string formal = "formal least-squares standard error (strips taken as independent)";
   s.add("fourier_conductivity", f.fourier.conductivity, kappa_unit, "k of q = -k dT/dx over the bulk");
-  s.add("fourier_conductivity_error", f.fourier.conductivity_error, kappa_unit, "");
+  s.add("fourier_conductivity_error", f.fourier.conductivity_error, kappa_unit, jackknife);
+  s.add("fourier_conductivity_fit_error", f.fourier.conductivity_fit_error, kappa_unit, formal);
   s.add("two_coefficient_conductivity", f.two_coefficient.conductivity, kappa_unit, "k of q = -k dT/dx - mu dn/dx");
-  s.add("two_coefficient_conductivity_error", f.two_coefficient.conductivity_error, kappa_unit, "");
+  s.add("two_coefficient_conductivity_error", f.two_coefficient.conductivity_error, kappa_unit, jackknife);
+  s.add("two_coefficient_conductivity_fit_error", f.two_coefficient.conductivity_fit_error, kappa_unit, formal);
   s.add("two_coefficient_diffusive_heat", f.two_coefficient.diffusive_heat, mu_unit, "mu");
-  s.add("two_coefficient_diffusive_heat_error", f.two_coefficient.diffusive_heat_error, mu_unit, "");
+  s.add("two_coefficient_diffusive_heat_error", f.two_coefficient.diffusive_heat_error, mu_unit, jackknife);
+  s.add("two_coefficient_diffusive_heat_fit_error", f.two_coefficient.diffusive_heat_fit_error, mu_unit, formal);
+  s.add("two_coefficient_correlation", f.two_coefficient.correlation, "1", "corr(k, mu) over the jackknife replicates");
   s.add("two_coefficient_condition_number", f.two_coefficient.condition_number, "1", "> 10: k and mu not separable");
   s.add("akaike_difference", f.akaike_difference, "1", "AIC(two) - AIC(Fourier); < -2 supports the mu term");
   const auto& mu = p.mu_at_zero_temperature_gradient;
   const auto& k0 = p.k_at_zero_density_gradient;
+  auto point_error = [&](const std::optional<analysis::PointCoefficient>& c) {
+    return c ? analysis::to_string(c->error_method) + " standard error" : std::string();
+  };
+  const std::string propagated = "formal standard error (strip errors propagated as independent)";
   s.add("mu_at_zero_temperature_gradient", mu ? mu->value : nan, mu_unit, "-q/(dn/dx) where dT/dx = 0");
-  s.add("mu_at_zero_temperature_gradient_error", mu ? mu->standard_error : nan, mu_unit, "");
+  s.add("mu_at_zero_temperature_gradient_error", mu ? mu->standard_error : nan, mu_unit, point_error(mu));
+  s.add("mu_at_zero_temperature_gradient_formal_error", mu ? mu->propagated_standard_error : nan, mu_unit, propagated);
   s.add("k_at_zero_density_gradient", k0 ? k0->value : nan, kappa_unit, "-q/(dT/dx) where dn/dx = 0");
-  s.add("k_at_zero_density_gradient_error", k0 ? k0->standard_error : nan, kappa_unit, "");
+  s.add("k_at_zero_density_gradient_error", k0 ? k0->standard_error : nan, kappa_unit, point_error(k0));
+  s.add("k_at_zero_density_gradient_formal_error", k0 ? k0->propagated_standard_error : nan, kappa_unit, propagated);
   s.add("navier_stokes_bulk_error", gd99 ? p.navier_stokes_bulk_error : nan, "1", "rms |q - q_NS|/rms |q| (bulk, 3D)");
   s.add("navier_stokes_layer_error", gd99 ? p.navier_stokes_layer_error : nan, "1", "same in the Knudsen layers");
   if (!gd99) a.notes.push_back("the GD99 Navier–Stokes heat flux is 3D only: no q_NS for disks");

@@ -60,7 +60,9 @@ group /results/<analysis>, replacing an earlier group of that name; the run file
              mean_free_path, bulk (outside the Knudsen layers), q_navier_stokes(_error), kappa_gd99,
              mu_gd99 (GD99, 3D); planes.csv per strip edge: x, P_xx, P_xx_error.
              profiles_summary.csv: steady window, momentum/energy balances, zeros of dT/dx, dn/dx
-             and q, Fourier and two-coefficient flux-law fits, point values of mu and k, NS error,
+             and q, Fourier and two-coefficient flux-law fits, point values of mu and k (their
+             *_error are delete-one-block jackknife errors over the steady samples, *_fit_error /
+             *_formal_error the formal ones that treat the strips as independent), NS error,
              wall heat fluxes. A run file without /observables/strips is reported as such (exit 0).)";
 
 struct Parsed {
@@ -298,15 +300,29 @@ int run_profiles(const Parsed& p, const RunFileReader& run) {
     std::printf("  balances: P_xx non-uniformity %s, energy %s (relative)\n",
                 format_value(value("pressure_nonuniformity"), 2).c_str(),
                 format_value(value("energy_balance_error"), 2).c_str());
-    std::printf("  Fourier k = %s ± %s; two-coefficient k = %s ± %s, mu = %s ± %s (condition %s, dAIC %s)\n",
+    // ± is the block-jackknife error; [ls ...] the formal least-squares one, which ignores that the
+    // strips are correlated
+    std::printf("  Fourier k = %s ± %s [ls ± %s]; two-coefficient k = %s ± %s [ls ± %s], mu = %s ± %s [ls ± %s]"
+                " (condition %s, dAIC %s); ± block jackknife, [ls] formal least squares\n",
                 format_value(value("fourier_conductivity")).c_str(),
                 format_value(value("fourier_conductivity_error"), 2).c_str(),
+                format_value(value("fourier_conductivity_fit_error"), 2).c_str(),
                 format_value(value("two_coefficient_conductivity")).c_str(),
                 format_value(value("two_coefficient_conductivity_error"), 2).c_str(),
+                format_value(value("two_coefficient_conductivity_fit_error"), 2).c_str(),
                 format_value(value("two_coefficient_diffusive_heat")).c_str(),
                 format_value(value("two_coefficient_diffusive_heat_error"), 2).c_str(),
+                format_value(value("two_coefficient_diffusive_heat_fit_error"), 2).c_str(),
                 format_value(value("two_coefficient_condition_number"), 3).c_str(),
                 format_value(value("akaike_difference"), 3).c_str());
+    if (!std::isnan(value("mu_at_zero_temperature_gradient")) || !std::isnan(value("k_at_zero_density_gradient")))
+      std::printf("  at dT/dx = 0: mu = %s ± %s [formal ± %s]; at dn/dx = 0: k = %s ± %s [formal ± %s]\n",
+                  format_value(value("mu_at_zero_temperature_gradient")).c_str(),
+                  format_value(value("mu_at_zero_temperature_gradient_error"), 2).c_str(),
+                  format_value(value("mu_at_zero_temperature_gradient_formal_error"), 2).c_str(),
+                  format_value(value("k_at_zero_density_gradient")).c_str(),
+                  format_value(value("k_at_zero_density_gradient_error"), 2).c_str(),
+                  format_value(value("k_at_zero_density_gradient_formal_error"), 2).c_str());
     if (run.config().dimension == 3)
       std::printf("  GD99 Navier-Stokes heat flux: rms relative error %s in the bulk, %s in the Knudsen layers\n",
                   format_value(value("navier_stokes_bulk_error"), 3).c_str(),

@@ -277,51 +277,86 @@ double effective_conductivity(double phi, double e) {
   return g.thermal_conductivity - g.diffusive_heat / (1.0 + g.phi_dln_pressure);
 }
 
+/// The no-force k* of one set of profiles (the full data or a jackknife replicate).
+struct ReducedFourier {
+  double value = NAN, formal_error = NAN, bulk_phi = NAN, reference = NAN;
+};
+
+/// Fourier fit q = −r k_eff,GD99(n(x), T(x)) ∇T over `bulk`, weighted by 1/σ_q² of `p` (a replicate
+/// carries the full data's σ_q, so every replicate is the same estimator); k* = r k*_eff,GD99(φ̄).
+/// The GD99 shape carries the local √T (κ0 at the local T) and the local φ, so r is the MD/GD99
+/// ratio of the profile and k* the reduced conductivity at the bulk-mean φ̄.
+ReducedFourier reduced_fourier_conductivity(const analysis::FluxProfiles& p, const std::vector<bool>& bulk, double e) {
+  std::vector<std::size_t> idx;
+  double phi_sum = 0.0;
+  for (std::size_t i = 0; i < bulk.size(); ++i) {
+    if (!bulk[i]) continue;
+    idx.push_back(i);
+    phi_sum += phi_of(p.number_density.value[i]);
+  }
+  if (idx.size() < 3) throw std::invalid_argument("fewer than 3 bulk strips");
+  const auto rows = static_cast<Eigen::Index>(idx.size());
+  Eigen::MatrixXd design(rows, 1);
+  Eigen::VectorXd obs(rows), weights(rows);
+  for (Eigen::Index r = 0; r < rows; ++r) {
+    const std::size_t i = idx[static_cast<std::size_t>(r)];
+    const double keff = effective_conductivity(phi_of(p.number_density.value[i]), e) *
+                        dilute_conductivity(p.temperature.value[i]);
+    design(r, 0) = -keff * p.temperature_gradient.value[i];
+    obs[r] = p.heat_flux.value[i];
+    const double se = p.heat_flux.standard_error[i];
+    weights[r] = se > 0 ? 1.0 / (se * se) : 1.0;
+  }
+  const analysis::LinearFit fit = analysis::least_squares(design, obs, weights, true);
+  ReducedFourier out;
+  out.bulk_phi = phi_sum / static_cast<double>(idx.size());
+  out.reference = effective_conductivity(out.bulk_phi, e);
+  out.value = fit.coefficients[0] * out.reference;
+  out.formal_error = std::sqrt(fit.covariance(0, 0)) * out.reference;
+  return out;
+}
+
+/// Labels of the error of a conduction number (analysis::to_string of the method).
+void set_error(Measured& m, double error, double formal, analysis::ErrorMethod method) {
+  m.standard_error = error;
+  m.error_method = analysis::to_string(method);
+  if (method == analysis::ErrorMethod::block_jackknife) m.formal_standard_error = formal;
+}
+
 }  // namespace
 
 ConductionPoint measure_conduction(const PointPlan& point, const RunLocator& locate) {
   ConductionPoint c;
   const double e = point.restitution;
   if (!point.conduction) return c;
-  // --- no force: Fourier fit q = −r k_eff,GD99(n(x), T(x)) ∇T over the bulk; k* = r k*_eff,GD99(φ̄).
-  //     The GD99 shape carries the local √T (κ0 at the local T) and the local φ, so r is the MD/GD99
-  //     ratio of the profile and k* the reduced conductivity at the bulk-mean φ̄.
+  // --- no force: Fourier fit q = −r k_eff,GD99(n(x), T(x)) ∇T over the bulk, k* = r k*_eff,GD99(φ̄),
+  //     with the block-jackknife error from the replicates of analyse_conduction.
   const std::string plain = locate_or_empty(locate, point.conduction->plain);
   if (plain.empty()) c.conductivity.note = "conduction run missing";
   else {
     try {
       const ConductionRunData d = analyse_run(plain, false);
       const auto& p = d.profiles;
-      std::vector<double> x, y, w;
-      for (std::size_t i = 0; i < p.bulk.size(); ++i) {
-        if (!p.bulk[i]) continue;
-        const double keff = effective_conductivity(d.phi_local[i], e) * dilute_conductivity(p.temperature.value[i]);
-        x.push_back(-keff * p.temperature_gradient.value[i]);
-        y.push_back(p.heat_flux.value[i]);
-        const double se = p.heat_flux.standard_error[i];
-        w.push_back(se > 0 ? 1.0 / (se * se) : 1.0);
-      }
-      if (x.size() < 3) throw std::invalid_argument("fewer than 3 bulk strips");
-      Eigen::MatrixXd design(static_cast<Eigen::Index>(x.size()), 1);
-      Eigen::VectorXd obs(design.rows()), weights(design.rows());
-      for (Eigen::Index i = 0; i < design.rows(); ++i) {
-        design(i, 0) = x[static_cast<std::size_t>(i)];
-        obs[i] = y[static_cast<std::size_t>(i)];
-        weights[i] = w[static_cast<std::size_t>(i)];
-      }
-      const analysis::LinearFit fit = analysis::least_squares(design, obs, weights, true);
-      const double ratio = fit.coefficients[0], ratio_se = std::sqrt(fit.covariance(0, 0));
-      const double ref = effective_conductivity(d.bulk_phi, e);
-      c.conductivity.packing_fraction = d.bulk_phi;
+      const ReducedFourier full = reduced_fourier_conductivity(
+          {p.number_density, p.temperature, p.heat_flux, p.temperature_gradient, p.density_gradient}, p.bulk, e);
+      std::vector<double> replicates;
+      for (const analysis::FluxProfiles& r : p.jackknife_replicates)
+        replicates.push_back(reduced_fourier_conductivity(r, p.bulk, e).value);
+      const double ref = full.reference;
+      c.conductivity.packing_fraction = full.bulk_phi;
       c.conductivity.reference = ref;
-      c.conductivity.value = ratio * ref;
-      c.conductivity.standard_error = ratio_se * ref;
+      c.conductivity.value = full.value;
+      if (replicates.size() >= 2)
+        set_error(c.conductivity, analysis::jackknife_standard_error(replicates), full.formal_error,
+                  analysis::ErrorMethod::block_jackknife);
+      else
+        set_error(c.conductivity, full.formal_error, full.formal_error, analysis::ErrorMethod::formal);
       c.conductivity_effective_reference = ref;
       c.conductivity.flags = conduction_flags(d, FluxRole::conductivity, d.identifiability);
       c.separable_plain = coefficients_separable(d.identifiability);
       if (e < 1.0)
         c.conductivity.note = "no-force Fourier k* is the effective κ* − µ*/(1 + φ∂ln p*); GD99 κ* alone = " +
-                              format(analysis::gd99_reduced(d.bulk_phi, e).thermal_conductivity, 4);
+                              format(analysis::gd99_reduced(full.bulk_phi, e).thermal_conductivity, 4);
     } catch (const std::exception& ex) {
       c.conductivity.note = std::string("analysis failed: ") + ex.what();
     }
@@ -341,7 +376,7 @@ ConductionPoint measure_conduction(const PointPlan& point, const RunLocator& loc
         const double scale = mu ? n / (t * dilute_conductivity(t)) : 1.0 / dilute_conductivity(t);
         m.packing_fraction = phi_of(n);
         m.value = pc.value * scale;
-        m.standard_error = pc.standard_error * scale;
+        set_error(m, pc.standard_error * scale, pc.propagated_standard_error * scale, pc.error_method);
         const analysis::Gd99Reduced g = analysis::gd99_reduced(m.packing_fraction, e);
         m.reference = mu ? g.diffusive_heat : g.thermal_conductivity;
         IdentifiabilityInputs id = d.identifiability;
@@ -370,7 +405,8 @@ ConductionPoint measure_conduction(const PointPlan& point, const RunLocator& loc
            ? "with the force they can" +
                  (std::isfinite(c.diffusive_heat.value)
                       ? ", µ* = " + format(c.diffusive_heat.value, 3) + " ± " + format(c.diffusive_heat.standard_error, 2) +
-                            (c.diffusive_heat.value > 0 ? " (positive" : " (negative") + ", GD99 " +
+                            " (" + c.diffusive_heat.error_method + "; " +
+                            (c.diffusive_heat.value > 0 ? "positive" : "negative") + ", GD99 " +
                             format(c.diffusive_heat.reference, 3) + ")"
                       : std::string(", but µ was not measured: ") + c.diffusive_heat.note)
            : "with the force they still cannot");

@@ -21,6 +21,10 @@ using RunLocator = std::function<std::string(const RunSpec&)>;
 /// A measured reduced coefficient with its Garzó–Dufty reference at the state where it was measured.
 struct Measured {
   double value = NAN, standard_error = NAN;
+  /// How standard_error was obtained ("seed scatter", "block jackknife", …; empty: not stated) and,
+  /// where the main error is a jackknife, the formal (least-squares / propagated) one beside it.
+  std::string error_method;
+  double formal_standard_error = NAN;
   double packing_fraction = NAN;  ///< φ where it was measured (the local bulk φ for conduction)
   double reference = NAN;         ///< GD99 at that φ and e
   double lun = NAN;               ///< Lun et al. 1984 where it applies (η*, p*), else NaN

@@ -65,6 +65,8 @@ std::vector<NumberReport> number_reports(const std::vector<PointResult>& points)
       r.restitution = p.restitution;
       r.value = m->value;
       r.standard_error = m->standard_error;
+      r.error_method = m->error_method;
+      r.formal_standard_error = m->formal_standard_error;
       r.flags = m->flags;
       out.push_back(r);
     }
@@ -105,13 +107,14 @@ ExtractOutputs write_extract_outputs(const std::vector<PointResult>& points, con
   col("phi", phi);
   col("e", e);
   for (const Entry& en : entries()) {
-    std::vector<double> v, se, at, ref, lun, verdict;
+    std::vector<double> v, se, se_formal, at, ref, lun, verdict;
     for (const PointResult& p : points) {
       const Measured* m = en.get(p);
       const Measured none;
       const Measured& x = m ? *m : none;
       v.push_back(x.value);
       se.push_back(x.standard_error);
+      se_formal.push_back(x.formal_standard_error);
       at.push_back(x.packing_fraction);
       ref.push_back(x.reference);
       lun.push_back(x.lun);
@@ -119,6 +122,9 @@ ExtractOutputs write_extract_outputs(const std::vector<PointResult>& points, con
     }
     col(en.name, v);
     col(en.name + "_se", se);
+    // conduction numbers: _se is the block-jackknife error, _se_formal the least-squares/propagated one
+    if (en.name == "k_star" || en.name == "k_star_force" || en.name == "mu_star")
+      col(en.name + "_se_formal", se_formal);
     col(en.name + "_phi_measured", at);
     col(en.name + "_gd99", ref);
     if (en.name == "eta_star") col(en.name + "_lun1984", lun);
@@ -169,7 +175,8 @@ ExtractOutputs write_extract_outputs(const std::vector<PointResult>& points, con
   const std::vector<NumberReport> reports = number_reports(points);
   {
     std::ofstream csv(dir + "/trap_report.csv");
-    csv << "coefficient,phi,e,value,standard_error,trap,test,verdict,diagnostic,threshold,reason\n";
+    csv << "coefficient,phi,e,value,standard_error,error_method,formal_standard_error,trap,test,verdict,diagnostic,"
+           "threshold,reason\n";
     std::ofstream md(dir + "/trap_report.md");
     md << "# Trap report\n\nOne line per extracted number: the worst verdict of its trap tests and why. Traps (Hrenya "
           "2010): 1 clustering, 2 flux-law form, 3 two coefficients in one law, 4 Knudsen / beyond-NS. Thresholds "
@@ -178,7 +185,9 @@ ExtractOutputs write_extract_outputs(const std::vector<PointResult>& points, con
       md << "- " << r.sentence() << "\n";
       for (const TrapFlag& f : r.flags)
         csv << r.coefficient << ',' << r.packing_fraction << ',' << r.restitution << ',' << r.value << ','
-            << r.standard_error << ',' << f.trap << ",\"" << f.test << "\"," << to_string(f.verdict) << ','
+            << r.standard_error << ",\"" << r.error_method << "\","
+            << (std::isfinite(r.formal_standard_error) ? format(r.formal_standard_error, 6) : "") << ',' << f.trap
+            << ",\"" << f.test << "\"," << to_string(f.verdict) << ','
             << (std::isfinite(f.value) ? format(f.value, 6) : "") << ",\"" << f.threshold << "\",\"" << f.reason
             << "\"\n";
     }

@@ -19,6 +19,13 @@ double interpolate(const std::vector<double>& x, const std::vector<double>& y, d
   return NAN;
 }
 
+/// "block jackknife, formal ± 0.004" or the method alone when there is no jackknife error.
+std::string error_label(const analysis::PointCoefficient& c) {
+  return analysis::to_string(c.error_method) + (c.error_method == analysis::ErrorMethod::block_jackknife
+                                                    ? ", formal ± " + format(c.propagated_standard_error, 2)
+                                                    : std::string());
+}
+
 FigureResult make(const FigureContext& ctx, const std::vector<RunSpec>& runs) {
   FigureResult result;
   const analysis::ConductionProfiles p = conduction_profiles(ctx, runs.front());
@@ -55,11 +62,13 @@ FigureResult make(const FigureContext& ctx, const std::vector<RunSpec>& runs) {
     const double mu_gd = interpolate(x, p.diffusive_heat_gd99, mu.position);
     coefficients.add("mu_position", {mu.position});
     coefficients.add("mu_md", {mu.value});
-    coefficients.add("mu_md_se", {mu.standard_error});
+    coefficients.add("mu_md_se", {mu.standard_error});  // block jackknife (formal if the jackknife was impossible)
+    coefficients.add("mu_md_se_formal", {mu.propagated_standard_error});
     coefficients.add("mu_gd99", {mu_gd});
     const bool resolved = std::abs(mu.value) > 2.0 * mu.standard_error;
     result.notes.push_back("µ = −q/n′ at ∇T = 0 (x = " + format(mu.position, 3) + " σ): " + format(mu.value, 3) + " ± " +
-                           format(mu.standard_error, 2) + (resolved ? " (resolved)" : " (not resolved: |µ| < 2 s.e.)") +
+                           format(mu.standard_error, 2) + " (" + error_label(mu) +
+                           (resolved ? "; resolved)" : "; not resolved: |µ| < 2 s.e.)") +
                            "; GD99 " + format(mu_gd, 3) +
                            ". Hrenya 2010: this route is rigorous but not robust, because ∇T = 0 and ∇n = 0 lie close");
   } else {
@@ -71,10 +80,12 @@ FigureResult make(const FigureContext& ctx, const std::vector<RunSpec>& runs) {
     coefficients.add("k_position", {k.position});
     coefficients.add("k_md", {k.value});
     coefficients.add("k_md_se", {k.standard_error});
+    coefficients.add("k_md_se_formal", {k.propagated_standard_error});
     coefficients.add("k_gd99", {k_gd});
     result.checks.push_back(check_true("k = −q/T′ at ∇n = 0 is measured (positive, relative error < 20%)",
                                        k.value > 0 && k.standard_error < 0.2 * k.value,
-                                       "k = " + format(k.value, 3) + " ± " + format(k.standard_error, 2) + " at x = " +
+                                       "k = " + format(k.value, 3) + " ± " + format(k.standard_error, 2) + " (" +
+                                           error_label(k) + ") at x = " +
                                            format(k.position, 3) + " σ"));
     result.notes.push_back("k / k_GD99 at ∇n = 0: " + format(k.value / k_gd, 3) +
                            " (physics.md expects agreement within 20%, unconfirmed; near the temperature minimum the "

@@ -64,11 +64,12 @@ FigureResult make(const FigureContext& ctx, const std::vector<RunSpec>& runs) {
                                      p.navier_stokes_layer_error > p.navier_stokes_bulk_error,
                                      "layers " + format(100 * p.navier_stokes_layer_error, 3) + "%, bulk " +
                                          format(100 * p.navier_stokes_bulk_error, 3) + "%"));
-  result.notes.push_back("Fourier fit q = −k∇T over the bulk: k = " + format(p.flux_laws.fourier.conductivity, 4) + " ± " +
-                         format(p.flux_laws.fourier.conductivity_error, 2) +
-                         "; with the Knudsen layers included: k = " +
-                         format(p.flux_laws_with_layers.fourier.conductivity, 4) + " ± " +
-                         format(p.flux_laws_with_layers.fourier.conductivity_error, 2));
+  auto fourier = [](const analysis::FourierFit& f) {
+    return format(f.conductivity, 4) + " ± " + format(f.conductivity_error, 2) + " (" +
+           analysis::to_string(f.error_method) + ", least squares ± " + format(f.conductivity_fit_error, 2) + ")";
+  };
+  result.notes.push_back("Fourier fit q = −k∇T over the bulk: k = " + fourier(p.flux_laws.fourier) +
+                         "; with the Knudsen layers included: k = " + fourier(p.flux_laws_with_layers.fourier));
   result.notes.push_back("What the paper's 'up to 40%' refers to (heat flux or temperature) is not confirmed "
                          "(physics.md §5.1); here it is the heat flux");
   return result;

@@ -224,7 +224,11 @@ Verdict NumberReport::overall() const {
 }
 
 std::string NumberReport::sentence() const {
-  std::string s = coefficient + " = " + fmt(value, 4) + " ± " + fmt(standard_error, 2) + " (φ = " +
+  std::string method;
+  if (!error_method.empty())
+    method = error_method +
+             (std::isfinite(formal_standard_error) ? ", formal ± " + fmt(formal_standard_error, 2) : "") + "; ";
+  std::string s = coefficient + " = " + fmt(value, 4) + " ± " + fmt(standard_error, 2) + " (" + method + "φ = " +
                   fmt(packing_fraction) + ", e = " + fmt(restitution) + "): " + to_string(overall());
   const Verdict o = overall();
   std::string why;

@@ -11,6 +11,7 @@
 //   4 Knudsen      — wall layers excluded, bulk Knudsen number λ/L_grad small, Navier–Stokes-order
 //                    error of q small (for shear: the reduced shear rate a* plays the role of Kn).
 // Pure functions of plain inputs, so they are unit-tested on synthetic numbers.
+#include <cmath>
 #include <optional>
 #include <string>
 #include <vector>
@@ -114,9 +115,12 @@ struct NumberReport {
   std::string coefficient;  ///< "zeta*", "eta*", "p*", "k*", "mu*"
   double packing_fraction = 0.0, restitution = 0.0;
   double value = 0.0, standard_error = 0.0;
+  std::string error_method;            ///< how standard_error was obtained (empty: not stated)
+  double formal_standard_error = NAN;  ///< the formal error beside a jackknife one (NaN: none)
   std::vector<TrapFlag> flags;
   Verdict overall() const;
-  /// "η* = 3.12 ± 0.05 (φ = 0.3, e = 0.9): caution — …" built from the flags.
+  /// "η* = 3.12 ± 0.05 (φ = 0.3, e = 0.9): caution — …" built from the flags; with an error method,
+  /// "k* = 1.1 ± 0.05 (block jackknife, formal ± 0.008; φ = 0.1, e = 1): …".
   std::string sentence() const;
 };
 

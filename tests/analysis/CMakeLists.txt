@@ -1,6 +1,8 @@
 grainflow_add_tests(grainflow_analysis_tests unit
   synthetic_frames.cpp
+  synthetic_strips.cpp
   clusters_test.cpp
+  conduction_jackknife_test.cpp
   density_field_test.cpp
   flux_law_test.cpp
   haff_test.cpp

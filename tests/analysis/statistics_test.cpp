@@ -203,3 +203,26 @@ TEST_CASE("least squares: collinearity, AIC/BIC and input checks", "[statistics]
   CHECK_THROWS_AS(least_squares(q, Eigen::VectorXd(n - 1)), std::invalid_argument);
   CHECK_THROWS_AS(least_squares(q, y, Eigen::VectorXd::Constant(n, -1.0)), std::invalid_argument);
 }
+
+TEST_CASE("jackknife variance: exact values, the mean identity and input checks", "[statistics][jackknife]") {
+  // θ_b = 1, 2, 3, 4: θ̄ = 2.5, Σ(θ_b − θ̄)² = 5, σ² = (3/4)·5 = 3.75
+  CHECK(jackknife_standard_error({1.0, 2.0, 3.0, 4.0}) == Approx(std::sqrt(3.75)));
+  CHECK(jackknife_covariance({1.0, 2.0, 3.0, 4.0}, {2.0, 0.0, 0.0, 2.0}) == Approx(0.0).margin(round_off));
+  CHECK(jackknife_covariance({1.0, 2.0, 3.0}, {3.0, 2.0, 1.0}) == Approx(-(2.0 / 3.0) * 2.0));
+  // For the mean, the delete-one replicates (S − x_b)/(n − 1) give exactly s/√n.
+  const std::vector<double> x{0.3, -1.2, 2.5, 0.7, 0.1, -0.4};
+  double sum = 0.0;
+  for (double v : x) sum += v;
+  std::vector<double> replicates;
+  for (double v : x) replicates.push_back((sum - v) / (x.size() - 1.0));
+  const double m = sum / x.size();
+  double ss = 0.0;
+  for (double v : x) ss += (v - m) * (v - m);
+  CHECK(jackknife_standard_error(replicates) == Approx(std::sqrt(ss / (x.size() - 1.0) / x.size())));
+  CHECK_THROWS_AS(jackknife_standard_error({1.0}), std::invalid_argument);
+  CHECK_THROWS_AS(jackknife_covariance({1.0, 2.0}, {1.0}), std::invalid_argument);
+  CHECK_THROWS_AS(jackknife_standard_error({1.0, NAN}), std::invalid_argument);
+  const BlockPartition p = block_partition(23, 10);
+  CHECK(p.first == 3);
+  CHECK(p.block_size == 2);
+}

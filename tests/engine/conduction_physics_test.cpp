@@ -64,8 +64,10 @@ TEST_CASE("conduction with a body force: dP_xx/dx = n F", "[physics][conduction]
 // Elastic control (physics.md case 5): e = 1, so q is constant and q = −κ∇T with κ the elastic
 // Enskog conductivity at the local φ and T, within 10% (Sonine error ≈ 2.5%, MD against Enskog a few
 // %, statistics). The fitted k is compared with κ averaged over the bulk, as a mean over 4 seeds:
-// one run's k scatters far more than the fit's own error says (±0.3–0.7%; the strips' errors are
-// correlated by slow modes). Measured over 12 runs of 3000 collisions per particle at T_h/T_c = 1.5
+// one run's k scatters far more than the least-squares error says (±0.5–1.1%; the strips' errors
+// are correlated by slow modes); the reported block-jackknife error (±6–9% per run; seeds 2–13,
+// 2000 collisions per particle) overstates it about 2× (flux_law_jackknife.h), so neither is used
+// here. Measured over 12 runs of 3000 collisions per particle at T_h/T_c = 1.5
 // (portable and AVX2/FMA builds): k = 1.04–1.17, mean 1.078 = Enskog + 3.3%, sd 3.7% per run; at
 // T_h/T_c = 1.2 it was 8–13% (seeds 2–6: 0.83–1.17). With 4 seeds of 2000 the mean's error is ≈ 2.3%,
 // so 10% is ~3σ beyond the MD value. The elastic energy balance q(L) = q(0) is checked against its
@@ -87,7 +89,8 @@ TEST_CASE("elastic conduction follows Fourier's law with the Enskog conductivity
     kappas.push_back(kappa / count);
     fits.push_back(p.flux_laws.fourier.conductivity);
     INFO("seed " << seed << ": k fitted " << fits.back() << " ± " << p.flux_laws.fourier.conductivity_error
-                 << ", Enskog " << kappas.back() << "; q(L) − q(0) = " << p.total_energy_balance_error << " ± "
+                 << " (block jackknife; least squares ± " << p.flux_laws.fourier.conductivity_fit_error
+                 << "), Enskog " << kappas.back() << "; q(L) − q(0) = " << p.total_energy_balance_error << " ± "
                  << p.total_energy_balance_sigma << " of q");
     CHECK(p.total_energy_balance_sigma < 0.25);  // the balance check below means something
     CHECK(p.total_energy_balance_error < 3.0 * p.total_energy_balance_sigma);

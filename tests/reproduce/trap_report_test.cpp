@@ -131,6 +131,11 @@ TEST_CASE("the report sentence names the verdict and the reason", "[extract][tra
   CHECK(r.overall() == Verdict::caution);
   CHECK(r.sentence().find("caution") != std::string::npos);
   CHECK(r.sentence().find("inherent rheology") != std::string::npos);
+  CHECK(r.sentence().find("(φ = 0.3") != std::string::npos);  // no error method: as before
+  // a jackknife error is labelled, with the formal one beside it
+  r.error_method = "block jackknife";
+  r.formal_standard_error = 0.008;
+  CHECK(r.sentence().find("± 0.05 (block jackknife, formal ± 0.008; φ = 0.3") != std::string::npos);
   NumberReport empty;
   CHECK(empty.overall() == Verdict::clean);
   CHECK(worst(Verdict::not_applicable, Verdict::clean) == Verdict::clean);
