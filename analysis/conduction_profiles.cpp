@@ -127,9 +127,15 @@ ConductionProfiles analyse_conduction(const StripSeries& s, const ConductionOpti
   if (o.steady_from_tau >= 0.0) {
     while (first < rows && s.tau[first] < o.steady_from_tau) ++first;
   } else {
+    // Elastic runs dissipate nothing, and MSER on a zero series keeps the whole run, transient
+    // included (it biased the elastic k by +5%: 1.077 → 1.018 with the first 1000 collisions per
+    // particle left out); their relaxation shows in the thermal energy Σ n T instead.
+    const bool elastic = s.restitution == 1.0;
     std::vector<double> total(rows, 0.0);
     for (std::size_t r = 0; r < rows; ++r)
-      for (std::size_t k = 0; k < s.strips; ++k) total[r] += s.dissipation_rate[r * s.strips + k];
+      for (std::size_t k = 0; k < s.strips; ++k)
+        total[r] += elastic ? s.number_density[r * s.strips + k] * s.temperature[r * s.strips + k]
+                            : s.dissipation_rate[r * s.strips + k];
     first = mser_transient_end(total).truncation_index;
   }
   first = std::max<std::size_t>(first, 1);  // the first sample interval starts from the prepared state

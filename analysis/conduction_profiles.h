@@ -40,7 +40,7 @@ struct ConductionOptions {
   double knudsen_layer_mean_free_paths = default_knudsen_layer_mean_free_paths;
   MuVariant mu_variant = MuVariant::logarithmic;
   /// Steady state: samples before this τ are discarded, or (if negative) the transient end is found
-  /// by MSER-5 on the total dissipation.
+  /// by MSER-5 on the total dissipation (e < 1) or the thermal energy Σ n T (e = 1).
   double steady_from_tau = -1.0;
 };
 

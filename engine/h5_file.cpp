@@ -328,7 +328,11 @@ Handle extendable(hid_t group, const char* name, hid_t type, const std::vector<h
   Handle space(H5Screate_simple(static_cast<int>(dims.size()), dims.data(), max.data()), H5Sclose, "make dataspace");
   Handle dcpl(H5Pcreate(H5P_DATASET_CREATE), H5Pclose, "make property list");
   H5Pset_chunk(dcpl.id(), static_cast<int>(chunk.size()), chunk.data());
-  if (compress) {
+  // Only one-row chunks are compressed. A SIGKILL while a compressed chunk is written leaves it
+  // undecodable, and with it the earlier rows it holds, which a resume cannot rewrite (the resume
+  // test hit it: "inflate() failed"); an uncompressed chunk is rewritten with the same bytes for
+  // its earlier rows, and a frame's chunk holds no earlier rows.
+  if (compress && chunk[0] == 1) {
     H5Pset_shuffle(dcpl.id());
     H5Pset_deflate(dcpl.id(), 1);
   }

@@ -74,14 +74,22 @@ struct ExitPrediction {
   int direction = 0;     ///< +1 through hi, −1 through lo
 };
 
-/// Exit from [lo, hi] under constant acceleration g (g = 0: ballistic).
+/// Exit from [lo, hi] under constant acceleration g (g = 0: ballistic). The face ahead is tried
+/// first: a flight crosses it (if at all) while still moving towards it, i.e. before it can turn
+/// back to the other face, so the other face's root (a second square root) is needed only when the
+/// face ahead is never reached.
 inline ExitPrediction interval_exit(double x, double v, double g, double lo, double hi) {
-  ExitPrediction out;
-  const double up = plane_crossing_delay(x - hi, v, g, +1);
-  if (up < out.delay) out = {up, +1};
+  const bool rising = v > 0.0 || (v == 0.0 && g > 0.0);
+  if (rising) {
+    const double up = plane_crossing_delay(x - hi, v, g, +1);
+    if (up != never) return {up, +1};
+    const double down = plane_crossing_delay(x - lo, v, g, -1);
+    return down != never ? ExitPrediction{down, -1} : ExitPrediction{};
+  }
   const double down = plane_crossing_delay(x - lo, v, g, -1);
-  if (down < out.delay) out = {down, -1};
-  return out;
+  if (down != never) return {down, -1};
+  const double up = plane_crossing_delay(x - hi, v, g, +1);
+  return up != never ? ExitPrediction{up, +1} : ExitPrediction{};
 }
 
 /// interval_exit for g = 0 without the general quadratic: the same arithmetic, so the same result.

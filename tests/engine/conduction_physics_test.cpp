@@ -64,14 +64,15 @@ TEST_CASE("conduction with a body force: dP_xx/dx = n F", "[physics][conduction]
 // Elastic control (physics.md case 5): e = 1, so q is constant and q = −κ∇T with κ the elastic
 // Enskog conductivity at the local φ and T, within 10% (Sonine error ≈ 2.5%, MD against Enskog a few
 // %, statistics). The fitted k is compared with κ averaged over the bulk, as a mean over 4 seeds:
-// one run's k scatters far more than the least-squares error says (±0.5–1.1%; the strips' errors
-// are correlated by slow modes); the reported block-jackknife error (±6–9% per run; seeds 2–13,
-// 2000 collisions per particle) overstates it about 2× (flux_law_jackknife.h), so neither is used
-// here. Measured over 12 runs of 3000 collisions per particle at T_h/T_c = 1.5
-// (portable and AVX2/FMA builds): k = 1.04–1.17, mean 1.078 = Enskog + 3.3%, sd 3.7% per run; at
-// T_h/T_c = 1.2 it was 8–13% (seeds 2–6: 0.83–1.17). With 4 seeds of 2000 the mean's error is ≈ 2.3%,
-// so 10% is ~3σ beyond the MD value. The elastic energy balance q(L) = q(0) is checked against its
-// own statistical error (the wall fluxes' block errors): per run ~9% of q, i.e. noise-limited.
+// one run's k scatters more than the least-squares error says (±0.5–1.1%; the strips' errors are
+// correlated by slow modes) and less than the block-jackknife error says (±4.7–8.9%; the blocks'
+// fluxes are anticorrelated, flux_law_jackknife.h), so neither is used here. Measured over seeds
+// 2–13 (2000 collisions per particle, T_h/T_c = 1.5, the transient cut by MSER on Σ n T):
+// k = 0.977–1.102, mean 1.061 ± 0.010 = Enskog (1.046) + 1.4%, sd 3.3% per run. (With the transient
+// kept, as before MSER looked at Σ n T, k was 5–12% higher, sd ≈ 4%.) With 4 seeds the mean's error
+// is ≈ 1.7%, so 10% is ~5σ beyond the MD value. The elastic energy balance q(L) = q(0) is checked
+// against its own statistical error (the wall fluxes' block errors): per run ~9% of q, i.e.
+// noise-limited.
 TEST_CASE("elastic conduction follows Fourier's law with the Enskog conductivity", "[physics][conduction]") {
   std::vector<double> fits, kappas;
   for (int seed = 2; seed <= 5; ++seed) {
