@@ -19,8 +19,9 @@ int command_reproduce(const std::vector<std::string>& args) {
   using namespace grainflow::reproduce;
   po::options_description opts(
       "grainflow reproduce [fig1 … fig7 | all] [options]\n\n"
-      "Plans the runs every requested figure needs, runs them (cached by configuration hash in\n"
-      "DIR/runs, so an interrupted reproduction resumes), analyses them, renders the figures\n"
+      "Plans the runs every requested figure needs, runs them (cached in DIR/runs by the hash of\n"
+      "configuration and engine revision, so an interrupted reproduction resumes), analyses them,\n"
+      "renders the figures\n"
       "(PNG, SVG, PDF), writes their data (CSV) and provenance (JSON), and checks the numbers each\n"
       "figure must show. Exit code 0 only if every check passes.\n\noptions");
   opts.add_options()("help,h", "this help")("quality", po::value<std::string>()->default_value("quick"),

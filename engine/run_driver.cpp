@@ -15,6 +15,7 @@
 #include "engine/boundary_periodic.h"
 #include "engine/boundary_thermal_walls.h"
 #include "engine/checkpoint.h"
+#include "engine/engine_revision.h"
 #include "engine/observe_strips.h"
 #include "engine/observe_stress.h"
 #include "engine/observe_thermo.h"
@@ -386,6 +387,7 @@ RunSummary run_dimension(const RunConfig& cfg, const RunOptions& opt, const Chec
   for (int k = 0; k < D; ++k) extra["box." + std::string(1, "xyz"[k])] = format_number(box[k]);
   extra["diameter"] = "1";
   extra["mass"] = "1";
+  extra["engine_revision"] = GRAINFLOW_ENGINE_REVISION;  // digest of engine/ (cmake/EngineRevision.cmake)
   const auto t0 = Clock::now();
   auto note_preparation = [&] {
     extra["preparation.method"] = report.method == PlacementMethod::lattice ? "lattice" : "random_insertion";

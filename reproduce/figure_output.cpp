@@ -6,6 +6,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "engine/engine_revision.h"
+
 namespace grainflow::reproduce {
 
 void Table::add(const std::string& name, std::vector<double> values) {
@@ -65,7 +67,8 @@ void write_provenance(const std::string& path, const std::string& figure, Qualit
   std::ofstream out(path);
   if (!out) throw std::runtime_error("cannot write '" + path + "'");
   out << "{\n  \"figure\": \"" << figure << "\",\n  \"grainflow_version\": \"" << GRAINFLOW_VERSION
-      << "\",\n  \"quality\": \"" << to_string(quality) << "\",\n  \"wall_seconds\": " << wall_seconds
+      << "\",\n  \"engine_revision\": \"" << GRAINFLOW_ENGINE_REVISION << "\",\n  \"quality\": \""
+      << to_string(quality) << "\",\n  \"wall_seconds\": " << wall_seconds
       << ",\n  \"runs\": [\n";
   for (std::size_t k = 0; k < runs.size(); ++k) {
     out << "    {\"id\": \"" << runs[k].id() << "\", \"label\": \"" << json_escape(runs[k].label)

@@ -13,6 +13,7 @@
 #include <thread>
 
 #include "engine/config.h"
+#include "engine/engine_revision.h"
 #include "engine/run_driver.h"
 #include "engine/run_file_reader.h"
 
@@ -38,6 +39,9 @@ std::string RunSpec::id() const {
     if (d != defaults.end() && d->second == value) continue;
     mix(key + "=" + value + "\n");
   }
+  // and the engine that runs it: a cached run of another engine (even one that differs only by
+  // round-off) is not the run this engine would make
+  mix(std::string("engine_revision=") + GRAINFLOW_ENGINE_REVISION + "\n");
   char text[17];
   std::snprintf(text, sizeof text, "%016llx", static_cast<unsigned long long>(h));
   return text;
