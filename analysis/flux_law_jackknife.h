@@ -8,8 +8,10 @@
 // through a plane contains the rate of change of the energy stored beside it, which telescopes over
 // the run, so block means anticorrelate and the block (and jackknife) variance overstates the error
 // of the mean while blocks are not much longer than the box's thermal relaxation (measured on
-// elastic conduction, N = 3056, 2000 collisions per particle: 10 blocks give 7% for k against a seed
-// scatter of 3.1%; the error grows with the block count, 4.6% with 4 blocks, 12% with 40).
+// elastic conduction, N = 3056, 2000 collisions per particle, seeds 2–13: 10 blocks give 4.7–8.9%,
+// mean 6.1%, for k against a seed scatter of 3.3%; the error grows with the block count, from 4.6%
+// with 4 blocks to 12% with 40, measured before the elastic transient was cut). On the inelastic
+// paper-quality runs the jackknife error does not depend on the block count (4–40).
 #include <vector>
 
 #include "analysis/flux_law.h"
