@@ -8,6 +8,7 @@
 // This is correct because every particle whose trajectory changes re-predicts against all of its
 // neighbours, so for every pair that will collide at least one of the two holds an event no later
 // than that collision.
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdio>
@@ -113,7 +114,7 @@ class Simulation {
       const double t = queue_.top_time();
       if (t == never) throw InelasticCollapse("no event is left in the queue: every particle is at rest");
       if (t >= epoch_end_) {  // the boundary's cells change (sheared cells): every particle anew
-        now_ = epoch_end_;
+        now_ = std::max(now_, epoch_end_);  // an epoch end computed by round-off ≤ now: stay at now
         boundary_.next_epoch();
         synchronize();
         place_and_predict_all();
