@@ -23,9 +23,11 @@ inline constexpr double default_collinearity_threshold = 10.0;
 /// How the standard errors of a flux-law result were obtained.
 enum class ErrorMethod {
   /// Weighted least squares (fits) or propagation of the strip errors (point coefficients), treating
-  /// the strips as independent. For profiles averaged from one simulation this is too small (4–10×
-  /// measured on elastic conduction): slow hydrodynamic modes move whole profiles together, and the
-  /// gradients are fitted from neighbouring strips.
+  /// the strips as independent. For profiles averaged from one simulation it is wrong either way:
+  /// the fitted k came out 3–10× too small against the seed scatter (elastic conduction: slow modes
+  /// move whole profiles together, and the gradients are fitted from neighbouring strips), the
+  /// point values 2.7–3.7× too large (fig6's configuration, seeds 1–7: correlated strip errors
+  /// partly cancel in the gradients).
   formal,
   /// Delete-one-block jackknife over the steady samples (flux_law_jackknife.h; analyse_conduction).
   block_jackknife,

@@ -92,7 +92,6 @@ class PeriodicBoundary : public AxisAlignedCells<D> {
   }
   void wall_collide(int /*direction*/, Vec<D>& /*v*/) {}
 
-
   Vec<D> streaming_velocity(const Vec<D>& /*x*/) const { return Vec<D>::Zero(); }
 
  private:

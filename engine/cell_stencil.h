@@ -18,9 +18,9 @@ inline int wrap_cell(int c, int n) { return c < 0 ? c + n : (c >= n ? c - n : c)
 /// wrapping into [0, n)) holds particles whose image next to the scanning cell is x + shift.
 inline double periodic_shift(int raw, int n, double length) { return raw < 0 ? -length : (raw >= n ? length : 0.0); }
 
-/// The cells one walk visits along one axis (at most 5: Lees–Edwards' sliding rows).
+/// The cells one walk visits along one axis (at most 4: Lees–Edwards' image rows).
 struct AxisRow {
-  static constexpr int capacity = 5;
+  static constexpr int capacity = 4;
   // not zero-initialised: a walk builds its rows on every prediction and reads only [0, size)
   std::array<std::int32_t, capacity> part;  ///< wrapped coordinate × stride
   std::array<double, capacity> shift;       ///< image shift along this axis
