@@ -6,6 +6,7 @@
 // record, 64 bytes in 3D — one cache line per neighbour instead of three for separate arrays
 // (bench/RESULTS.md: at N ≥ 10^5 the neighbour reads miss the cache). The TC clock, read only at
 // collisions, stays in its own array.
+#include <cstddef>
 #include <cstdint>
 #include <vector>
 
@@ -22,6 +23,10 @@ struct alignas(D == 3 ? 64 : 16) ParticleRecord {
   std::int32_t cell = -1;            ///< linear index of i's cell in the grid
 };
 static_assert(sizeof(ParticleRecord<3>) == 64, "one cache line per particle in 3D");
+// engine/contact_batch.h reads a 3D record as two rows of four doubles: (x, y, z, t), (v, ·)
+static_assert(offsetof(ParticleRecord<3>, local_time) == 3 * sizeof(double) &&
+                  offsetof(ParticleRecord<3>, velocity) == 4 * sizeof(double),
+              "the batched pair test reads (position, clock) and (velocity, counter) as 32-byte rows");
 
 template <int D>
 struct ParticleStore {

@@ -20,6 +20,7 @@
 
 #include "engine/cell_grid.h"
 #include "engine/collision_rule.h"
+#include "engine/contact_batch.h"
 #include "engine/event_queue_calendar.h"
 #include "engine/observer.h"
 #include "engine/particle_store.h"
@@ -53,6 +54,10 @@ struct SimulationSettings {
   /// dσ/dt: Lubachevsky–Stillinger growth of the contact distance, for preparing dense states only
   /// (σ(t) = diameter + growth·(t − start)); 0 in every physical run.
   double diameter_growth_rate = 0.0;
+  /// Four pair tests at once where the build has AVX2 + FMA (engine/contact_batch.h; 3D only).
+  /// false: the scalar test — the same formulas, kept for A/B measurements and the test that the
+  /// two give the same trajectories.
+  bool batched_pair_test = true;
 };
 
 /// Running totals a resumed run must continue from.
@@ -64,6 +69,7 @@ struct SimulationCounters {
 template <int D, class Boundary, class Queue = CalendarQueue>
 class Simulation {
  public:
+
   using Coords = typename CellGrid<D>::Coords;
   using Slot = std::uint32_t;
 
@@ -353,6 +359,13 @@ class Simulation {
     std::array<PendingCell, capacity> pending;
     int count = 0;
     auto flush = [&] {
+      if constexpr (batch_kernel_available<Mode>()) {
+        if (settings_.batched_pair_test) {
+          scan_cells_batched<Mode == PairMode::forced>(i, pending.data(), count, best);
+          count = 0;
+          return;
+        }
+      }
       for (int q = 0; q < count; ++q) scan_cell<Mode>(i, pending[q], best);
       count = 0;
     };
@@ -371,6 +384,58 @@ class Simulation {
     flush();
     return answered;
   }
+
+  /// Whether the pair test runs on four neighbours at once (engine/contact_batch.h): 3D records
+  /// with a constant contact distance, in builds with AVX2 + FMA.
+  template <PairMode Mode>
+  static constexpr bool batch_kernel_available() {
+    return GRAINFLOW_CONTACT_BATCH && D == 3 && Mode != PairMode::growing;
+  }
+
+#if GRAINFLOW_CONTACT_BATCH
+  /// scan_cell for every pending cell, four neighbours per batch. Each cell's particles see i's image
+  /// state for that cell; the particles of consecutive cells share batches, so a batch is full
+  /// whatever the occupancy of the cells. The last batch repeats its first lane in the unused ones.
+  template <bool Force>
+  void scan_cells_batched(Slot i, const PendingCell* pending, int count, Candidate& best) const {
+    const ParticleRecord<D>& pi = p_.records[i];
+    std::array<ImageState, 64> images;
+    alignas(32) double g[4] = {0.0, 0.0, 0.0, 0.0};
+    if constexpr (Force)
+      for (int k = 0; k < D; ++k) g[k] = settings_.acceleration[k];
+    const double sigma2 = settings_.diameter * settings_.diameter;
+    const double* records[4];
+    const ImageState* lane_images[4];
+    Slot slots[4];
+    int lanes = 0;
+    auto test_batch = [&] {
+      for (int l = lanes; l < 4; ++l) {
+        records[l] = records[0];
+        lane_images[l] = lane_images[0];
+      }
+      const BatchContact hit = earliest_contact_batch<Force>(records, lane_images, lanes, now_, best.time, sigma2, g);
+      if (hit.lane >= 0) best = {hit.time, slots[hit.lane]};
+      lanes = 0;
+    };
+    for (int q = 0; q < count; ++q) {
+      ImageState& image = images[static_cast<std::size_t>(q)];
+      for (int k = 0; k < D; ++k) {
+        image.position[k] = pi.position[k] - pending[q].shift[k];
+        image.velocity[k] = pi.velocity[k];
+      }
+      image.velocity[0] -= pending[q].shift_vx;
+      image.position[3] = image.velocity[3] = 0.0;
+      for (std::int32_t j = pending[q].first; j != CellGrid<D>::none; j = grid_.next(j)) {
+        if (static_cast<Slot>(j) == i) continue;
+        records[lanes] = p_.records[static_cast<std::size_t>(j)].position.data();
+        lane_images[lanes] = &image;
+        slots[lanes] = static_cast<Slot>(j);
+        if (++lanes == 4) test_batch();
+      }
+    }
+    if (lanes > 0) test_batch();
+  }
+#endif
 
   /// Tests i against every particle of `cell`, whose images sit at x + shift and move with
   /// v + shift_vx ê_x (the boundary's walk says which). i's image-shifted state is formed once per
