@@ -355,17 +355,14 @@ class Simulation {
   /// the cache misses of one prediction overlap instead of following one another.
   template <PairMode Mode, class Walk>
   bool scan_neighbourhood(Slot i, Candidate& best, Walk&& walk) {
+#if GRAINFLOW_CONTACT_BATCH
+    if constexpr (batch_kernel_available<Mode>())
+      if (settings_.batched_pair_test) return scan_neighbourhood_batched<Mode == PairMode::forced>(i, best, walk);
+#endif
     constexpr int capacity = 64;  // ≥ any boundary's neighbourhood (Lees–Edwards: 33 cells)
     std::array<PendingCell, capacity> pending;
     int count = 0;
     auto flush = [&] {
-      if constexpr (batch_kernel_available<Mode>()) {
-        if (settings_.batched_pair_test) {
-          scan_cells_batched<Mode == PairMode::forced>(i, pending.data(), count, best);
-          count = 0;
-          return;
-        }
-      }
       for (int q = 0; q < count; ++q) scan_cell<Mode>(i, pending[q], best);
       count = 0;
     };
@@ -393,47 +390,84 @@ class Simulation {
   }
 
 #if GRAINFLOW_CONTACT_BATCH
-  /// scan_cell for every pending cell, four neighbours per batch. Each cell's particles see i's image
-  /// state for that cell; the particles of consecutive cells share batches, so a batch is full
-  /// whatever the occupancy of the cells. The last batch repeats its first lane in the unused ones.
-  template <bool Force>
-  void scan_cells_batched(Slot i, const PendingCell* pending, int count, Candidate& best) const {
+  /// scan_neighbourhood with the batched pair test, in three passes:
+  /// 1. the walk records every occupied cell's first particle and i's image state for that cell;
+  /// 2. the particles of those cells are gathered (record, image, slot) and their records prefetched;
+  /// 3. they are tested four at a time, neighbours of consecutive cells sharing batches.
+  /// Passes 1 and 2 have no data-dependent branches except for cells of three or more particles:
+  /// at φ = 0.3 half of the cells are empty and the others hold 1 or 2 particles at random, which a
+  /// branch predictor cannot learn. The visitor stays small because the walks unroll it per cell.
+  template <bool Force, class Walk>
+  bool scan_neighbourhood_batched(Slot i, Candidate& best, Walk&& walk) {
+    constexpr int cell_capacity = 64;  // ≥ any boundary's neighbourhood (Lees–Edwards: 33 cells)
+    constexpr int capacity = 4 * cell_capacity;
+    std::array<ImageState, cell_capacity> images;
+    std::array<std::int32_t, cell_capacity> firsts;
+    std::array<const double*, capacity + 3> records;  // + 3: the last batch's unused lanes
+    std::array<const ImageState*, capacity + 3> images_of;
+    std::array<Slot, capacity> slots;
     const ParticleRecord<D>& pi = p_.records[i];
-    std::array<ImageState, 64> images;
+    // i's rows with a zero fourth element (the clock and the counter bits stay out of the arithmetic)
+    const __m256d position_i = _mm256_blend_pd(_mm256_load_pd(pi.position.data()), _mm256_setzero_pd(), 0b1000);
+    const __m256d velocity_i = _mm256_blend_pd(_mm256_load_pd(pi.position.data() + 4), _mm256_setzero_pd(), 0b1000);
     alignas(32) double g[4] = {0.0, 0.0, 0.0, 0.0};
     if constexpr (Force)
       for (int k = 0; k < D; ++k) g[k] = settings_.acceleration[k];
     const double sigma2 = settings_.diameter * settings_.diameter;
-    const double* records[4];
-    const ImageState* lane_images[4];
-    Slot slots[4];
-    int lanes = 0;
-    auto test_batch = [&] {
-      for (int l = lanes; l < 4; ++l) {
-        records[l] = records[0];
-        lane_images[l] = lane_images[0];
+    int cells = 0;
+    auto test_cells = [&] {
+      int n = 0;
+      auto gather = [&](std::int32_t k, const ImageState* image) __attribute__((always_inline)) {
+        const ParticleRecord<D>& record = p_.records[static_cast<std::size_t>(k)];
+        __builtin_prefetch(&record);
+        records[static_cast<std::size_t>(n)] = record.position.data();
+        images_of[static_cast<std::size_t>(n)] = image;
+        slots[static_cast<std::size_t>(n)] = static_cast<Slot>(k);
+        n += static_cast<Slot>(k) != i;
+      };
+      auto test_gathered = [&] {
+        for (int l = n; l % 4 != 0; ++l) {
+          records[static_cast<std::size_t>(l)] = records[0];
+          images_of[static_cast<std::size_t>(l)] = images_of[0];
+        }
+        for (int q = 0; q < n; q += 4) {
+          const BatchContact hit = earliest_contact_batch<Force>(&records[static_cast<std::size_t>(q)],
+                                                                 &images_of[static_cast<std::size_t>(q)],
+                                                                 std::min(4, n - q), now_, best.time, sigma2, g);
+          if (hit.lane >= 0) best = {hit.time, slots[static_cast<std::size_t>(q + hit.lane)]};
+        }
+        n = 0;
+      };
+      for (int q = 0; q < cells; ++q) {
+        if (n > capacity - 2) test_gathered();
+        const ImageState* image = &images[static_cast<std::size_t>(q)];
+        const std::int32_t first = firsts[static_cast<std::size_t>(q)];
+        gather(first, image);
+        const std::int32_t second = grid_.next(first);
+        const std::int32_t kept = second != CellGrid<D>::none ? second : first;
+        gather(kept, image);
+        n -= kept == first && static_cast<Slot>(first) != i;  // no second particle: take back the copy
+        if (second == CellGrid<D>::none) continue;
+        for (std::int32_t j = grid_.next(second); j != CellGrid<D>::none; j = grid_.next(j)) {
+          if (n == capacity) test_gathered();
+          gather(j, image);
+        }
       }
-      const BatchContact hit = earliest_contact_batch<Force>(records, lane_images, lanes, now_, best.time, sigma2, g);
-      if (hit.lane >= 0) best = {hit.time, slots[hit.lane]};
-      lanes = 0;
+      test_gathered();
+      cells = 0;
     };
-    for (int q = 0; q < count; ++q) {
-      ImageState& image = images[static_cast<std::size_t>(q)];
-      for (int k = 0; k < D; ++k) {
-        image.position[k] = pi.position[k] - pending[q].shift[k];
-        image.velocity[k] = pi.velocity[k];
-      }
-      image.velocity[0] -= pending[q].shift_vx;
-      image.position[3] = image.velocity[3] = 0.0;
-      for (std::int32_t j = pending[q].first; j != CellGrid<D>::none; j = grid_.next(j)) {
-        if (static_cast<Slot>(j) == i) continue;
-        records[lanes] = p_.records[static_cast<std::size_t>(j)].position.data();
-        lane_images[lanes] = &image;
-        slots[lanes] = static_cast<Slot>(j);
-        if (++lanes == 4) test_batch();
-      }
-    }
-    if (lanes > 0) test_batch();
+    const bool answered =
+        walk([&](std::int32_t cell, const Vec<D>& shift, double shift_vx) __attribute__((always_inline)) {
+          const std::int32_t first = grid_.first(cell);
+          ImageState& image = images[static_cast<std::size_t>(cells)];
+          _mm256_store_pd(image.position, _mm256_sub_pd(position_i, _mm256_set_pd(0.0, shift[2], shift[1], shift[0])));
+          _mm256_store_pd(image.velocity, _mm256_sub_pd(velocity_i, _mm256_set_pd(0.0, 0.0, 0.0, shift_vx)));
+          firsts[static_cast<std::size_t>(cells)] = first;
+          cells += first != CellGrid<D>::none;  // an empty cell's entry is overwritten by the next
+          if (cells == cell_capacity) test_cells();
+        });
+    test_cells();
+    return answered;
   }
 #endif
 
