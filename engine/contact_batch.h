@@ -8,6 +8,12 @@
 // record is read as two 4-double rows (position + clock, velocity + counter bits), extrapolated and
 // differenced in that row form, and only r and v are transposed for the three dot products.
 //
+// Every sum and product is evaluated in the order in which GCC contracts the scalar test
+// (-ffp-contract=fast, FMA): a dot product as fma(z, z', fma(x, x', y·y')), the discriminant as
+// fma(b, b, −round(v²·c)). The trajectories of the two are then bit-identical, which
+// tests/engine/simulation_equivalence_test.cpp checks in eight systems; a compiler that contracts
+// differently fails that test, not the physics.
+//
 // Lanes that cannot collide are masked, never branched on, so the arithmetic of the masked lanes
 // (NaN square roots, divisions by zero) is computed and discarded; no floating-point trap is ever
 // enabled in grainflow.

@@ -489,9 +489,10 @@ class Simulation {
 
   /// The pair test for a constant contact distance. Pairs that cannot beat the best so far are
   /// rejected before the square root: s = c/(−b + √(b² − v²c)) ≥ c/(−2b) since √(b² − v²c) ≤ −b.
-  /// (Measured with callgrind: a branch-free variant that evaluates every pair executes 20% more
-  /// instructions and runs no faster; the loop is instruction-bound, not misprediction-bound.)
-  /// Written on scalars: Eigen's SSE2 packets for 3-vectors cost shuffles here (callgrind).
+  /// Written on scalars: Eigen's SSE2 packets for 3-vectors cost shuffles here (callgrind). This is
+  /// the path of 2D, of builds without AVX2 and of tests; 3D with AVX2 runs the batched test
+  /// (scan_neighbourhood_batched), whose formulas and their order are the same — the results are
+  /// bit-identical (tests/engine/simulation_equivalence_test.cpp).
   template <bool Force>
   [[gnu::always_inline]] void scan_cell_ballistic(Slot i, std::int32_t first, const Vec<D>& xs, const Vec<D>& vs,
                                                   Candidate& best) const {
