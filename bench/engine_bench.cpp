@@ -339,6 +339,55 @@ void usage() {
       "  Prepared states are cached in $GRAINFLOW_BENCH_CACHE (default /tmp/grainflow_bench_cache).");
 }
 
+/// The elastic system at the same N and φ that an inelastic or sheared system is compared with.
+const System* elastic_reference(const System& s) {
+  for (const System& e : systems)
+    if (e.kind == Kind::elastic && e.n == s.n && e.phi == s.phi) return &e;
+  return nullptr;
+}
+
+/// The "within 20% of elastic at the same N" as a ratio measured in pairs: each repeat runs
+/// the elastic reference and then the system, back to back, so that the machine's drift (up to 30%
+/// within half an hour on this VM) cancels in each pair's ratio instead of entering the ratio of two
+/// rows measured minutes apart. Prints the median ratio; false if a run failed.
+bool print_interleaved_ratios(const std::string& only, bool quick, int repeats) {
+  bool header = false, ok = true;
+  for (const System& s : systems) {
+    if (s.kind == Kind::elastic) continue;
+    if (!only.empty() && std::string(s.name).find(only) == std::string::npos) continue;
+    const System* e = elastic_reference(s);
+    const double collisions = quick ? s.collisions_quick : s.collisions_full;
+    if (e == nullptr || collisions <= 0 || !ensure_state(s) || !ensure_state(*e)) continue;
+    if (!header) {
+      std::printf("\nInterleaved against elastic at the same N (each repeat: elastic, then the system):\n\n");
+      std::printf("| system | elastic collisions/s | system collisions/s | ratio (median of %d pairs) | pairs min–max |\n",
+                  repeats);
+      std::printf("|---|---|---|---|---|\n");
+      header = true;
+    }
+    std::vector<double> elastic, system, ratio;
+    for (int r = 0; r < repeats; ++r) {
+      const Measurement a = run_children(*e, quick ? e->collisions_quick : e->collisions_full, 1).front();
+      const Measurement b = run_children(s, collisions, 1).front();
+      if (!a.ok || !b.ok) {
+        std::printf("| %s | FAILED: %s |\n", s.name, a.ok ? b.message : a.message);
+        ok = false;
+        break;
+      }
+      elastic.push_back(a.collisions / a.seconds);
+      system.push_back(b.collisions / b.seconds);
+      ratio.push_back(system.back() / elastic.back());
+    }
+    if (ratio.size() != static_cast<std::size_t>(repeats)) continue;
+    std::printf("| %s | %.3f M | %.3f M | **%+.1f%%** | %+.1f%% … %+.1f%% |\n", s.name, median(elastic) / 1e6,
+                median(system) / 1e6, 100.0 * (median(ratio) - 1.0),
+                100.0 * (*std::min_element(ratio.begin(), ratio.end()) - 1.0),
+                100.0 * (*std::max_element(ratio.begin(), ratio.end()) - 1.0));
+    std::fflush(stdout);
+  }
+  return ok;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -457,6 +506,7 @@ int main(int argc, char** argv) {
     }
     std::fflush(stdout);
   }
+  if (concurrent == 0) failed |= !print_interleaved_ratios(only, quick, repeats);
   std::printf("\n- load average after the run: %s\n", shell("cut -d' ' -f1-3 /proc/loadavg").c_str());
   if (failed) {
     std::fprintf(stderr, "grainflow_bench: FAILED (see the table)\n");
