@@ -64,13 +64,8 @@ class PeriodicBoundary : public AxisAlignedCells<D> {
   /// the particles of `cell` have their image next to c at x + shift, moving with v + shift_vx ê_x
   /// (0 here; Lees–Edwards images move). One image per cell instead of a minimum image per pair:
   /// with ≥ 3 cells per axis the two agree for every pair close enough to touch.
-  /// Interior cells (58% at N = 10^3, 90% at 10^5) pass NoImageShift: nothing to shift.
   template <class F>
   void for_each_neighbour_cell(const CellGrid<D>& grid, const Coords& c, double /*t*/, F&& visit) const {
-    if (neighbourhood_unwrapped<D>(grid, c)) {
-      visit_unwrapped_neighbourhood<D>(grid, c, visit);
-      return;
-    }
     const WalkRows rows = neighbourhood_rows<D>(grid, c, false, box_);
     visit_row_product<D, 3, 3, 3>(rows.axis[0], rows.axis[1], rows.axis[2], 0.0, visit);
   }

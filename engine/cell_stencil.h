@@ -18,14 +18,6 @@ inline int wrap_cell(int c, int n) { return c < 0 ? c + n : (c >= n ? c - n : c)
 /// wrapping into [0, n)) holds particles whose image next to the scanning cell is x + shift.
 inline double periodic_shift(int raw, int n, double length) { return raw < 0 ? -length : (raw >= n ? length : 0.0); }
 
-/// The image shift of the cells of a walk that wraps no axis (an interior cell's neighbourhood in a
-/// periodic box): zero, as a type, so that a visitor taking `const auto&` can skip the image
-/// arithmetic at compile time; a visitor taking a Vec<D> receives a zero vector.
-template <int D>
-struct NoImageShift {
-  operator Vec<D>() const { return Vec<D>::Zero(); }
-};
-
 /// The cells one walk visits along one axis (at most 4: Lees–Edwards' image rows).
 struct AxisRow {
   static constexpr int capacity = 4;
@@ -86,34 +78,6 @@ template <int D, int NX, int NY, int NZ, class F>
       }
     }
   }
-}
-
-/// The 3^D cells around c when none of them wraps (1 ≤ c_k ≤ n_k − 2 on every axis), visited as
-/// visit(cell, NoImageShift<D>{}, 0.0), in the order of the general walk.
-template <int D, class F>
-[[gnu::always_inline]] inline void visit_unwrapped_neighbourhood(const CellGrid<D>& grid,
-                                                                 const typename CellGrid<D>::Coords& c, F&& visit) {
-  std::int32_t corner = 0;
-  for (int k = 0; k < D; ++k) corner += (c[k] - 1) * grid.stride(k);
-  const std::int32_t sx = grid.stride(0), sy = grid.stride(1);
-  for (int a = 0; a < 3; ++a)
-    for (int b = 0; b < 3; ++b) {
-      const std::int32_t xy = corner + a * sx + b * sy;
-      if constexpr (D == 3) {
-        const std::int32_t sz = grid.stride(2);
-        for (int d = 0; d < 3; ++d) visit(xy + d * sz, NoImageShift<D>{}, 0.0);
-      } else {
-        visit(xy, NoImageShift<D>{}, 0.0);
-      }
-    }
-}
-
-/// Whether no cell of c's 3^D neighbourhood wraps around a periodic axis.
-template <int D>
-inline bool neighbourhood_unwrapped(const CellGrid<D>& grid, const typename CellGrid<D>::Coords& c) {
-  bool inside = true;
-  for (int k = 0; k < D; ++k) inside &= c[k] >= 1 && c[k] <= grid.count(k) - 2;
-  return inside;
 }
 
 /// The rows of every axis of a walk (axes beyond D stay empty).

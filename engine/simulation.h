@@ -19,7 +19,6 @@
 #include <vector>
 
 #include "engine/cell_grid.h"
-#include "engine/cell_stencil.h"
 #include "engine/collision_rule.h"
 #include "engine/contact_batch.h"
 #include "engine/event_queue_calendar.h"
@@ -370,13 +369,13 @@ class Simulation {
     // always_inline: called for each of the 3^D cells; out of line the call costs as much as the
     // pair tests (callgrind)
     const bool answered =
-        walk([&](std::int32_t cell, const auto& shift, double shift_vx) __attribute__((always_inline)) {
+        walk([&](std::int32_t cell, const Vec<D>& shift, double shift_vx) __attribute__((always_inline)) {
           const std::int32_t first = grid_.first(cell);
           if (first == CellGrid<D>::none) return;
           __builtin_prefetch(&p_.records[static_cast<std::size_t>(first)]);
           const std::int32_t second = grid_.next(first);
           if (second != CellGrid<D>::none) __builtin_prefetch(&p_.records[static_cast<std::size_t>(second)]);
-          pending[count++] = {first, shift_vx, Vec<D>(shift)};
+          pending[count++] = {first, shift_vx, shift};
           if (count == capacity) flush();
         });
     flush();
@@ -392,8 +391,7 @@ class Simulation {
 
 #if GRAINFLOW_CONTACT_BATCH
   /// scan_neighbourhood with the batched pair test, in three passes:
-  /// 1. the walk records every occupied cell's first particle and i's image state for that cell
-  ///    (i's own state for the cells of a walk that passes NoImageShift);
+  /// 1. the walk records every occupied cell's first particle and i's image state for that cell;
   /// 2. the particles of those cells are gathered (record, image, slot) and their records prefetched;
   /// 3. they are tested four at a time, neighbours of consecutive cells sharing batches.
   /// Passes 1 and 2 have no data-dependent branches except for cells of three or more particles:
@@ -403,8 +401,7 @@ class Simulation {
   bool scan_neighbourhood_batched(Slot i, Candidate& best, Walk&& walk) {
     constexpr int cell_capacity = 64;  // ≥ any boundary's neighbourhood (Lees–Edwards: 33 cells)
     constexpr int capacity = 4 * cell_capacity;
-    std::array<ImageState, cell_capacity> images;  // one per cell with an image shift
-    std::array<const ImageState*, cell_capacity> cell_images;
+    std::array<ImageState, cell_capacity> images;
     std::array<std::int32_t, cell_capacity> firsts;
     std::array<const double*, capacity + 3> records;  // + 3: the last batch's unused lanes
     std::array<const ImageState*, capacity + 3> images_of;
@@ -413,9 +410,6 @@ class Simulation {
     // i's rows with a zero fourth element (the clock and the counter bits stay out of the arithmetic)
     const __m256d position_i = _mm256_blend_pd(_mm256_load_pd(pi.position.data()), _mm256_setzero_pd(), 0b1000);
     const __m256d velocity_i = _mm256_blend_pd(_mm256_load_pd(pi.position.data() + 4), _mm256_setzero_pd(), 0b1000);
-    ImageState unshifted;  // i itself: for every cell the walk passes NoImageShift
-    _mm256_store_pd(unshifted.position, position_i);
-    _mm256_store_pd(unshifted.velocity, velocity_i);
     alignas(32) double g[4] = {0.0, 0.0, 0.0, 0.0};
     if constexpr (Force)
       for (int k = 0; k < D; ++k) g[k] = settings_.acceleration[k];
@@ -446,7 +440,7 @@ class Simulation {
       };
       for (int q = 0; q < cells; ++q) {
         if (n > capacity - 2) test_gathered();
-        const ImageState* image = cell_images[static_cast<std::size_t>(q)];
+        const ImageState* image = &images[static_cast<std::size_t>(q)];
         const std::int32_t first = firsts[static_cast<std::size_t>(q)];
         gather(first, image);
         const std::int32_t second = grid_.next(first);
@@ -463,17 +457,11 @@ class Simulation {
       cells = 0;
     };
     const bool answered =
-        walk([&](std::int32_t cell, const auto& shift, double shift_vx) __attribute__((always_inline)) {
+        walk([&](std::int32_t cell, const Vec<D>& shift, double shift_vx) __attribute__((always_inline)) {
           const std::int32_t first = grid_.first(cell);
-          if constexpr (std::is_same_v<std::decay_t<decltype(shift)>, NoImageShift<D>>) {
-            cell_images[static_cast<std::size_t>(cells)] = &unshifted;
-          } else {
-            ImageState& image = images[static_cast<std::size_t>(cells)];
-            _mm256_store_pd(image.position,
-                            _mm256_sub_pd(position_i, _mm256_set_pd(0.0, shift[2], shift[1], shift[0])));
-            _mm256_store_pd(image.velocity, _mm256_sub_pd(velocity_i, _mm256_set_pd(0.0, 0.0, 0.0, shift_vx)));
-            cell_images[static_cast<std::size_t>(cells)] = &image;
-          }
+          ImageState& image = images[static_cast<std::size_t>(cells)];
+          _mm256_store_pd(image.position, _mm256_sub_pd(position_i, _mm256_set_pd(0.0, shift[2], shift[1], shift[0])));
+          _mm256_store_pd(image.velocity, _mm256_sub_pd(velocity_i, _mm256_set_pd(0.0, 0.0, 0.0, shift_vx)));
           firsts[static_cast<std::size_t>(cells)] = first;
           cells += first != CellGrid<D>::none;  // an empty cell's entry is overwritten by the next
           if (cells == cell_capacity) test_cells();
