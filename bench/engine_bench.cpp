@@ -360,7 +360,8 @@ bool print_interleaved_ratios(const std::string& only, bool quick, int repeats) 
     if (e == nullptr || collisions <= 0 || !ensure_state(s) || !ensure_state(*e)) continue;
     if (!header) {
       std::printf("\nInterleaved against elastic at the same N (each repeat: elastic, then the system):\n\n");
-      std::printf("| system | elastic collisions/s | system collisions/s | ratio (median of %d pairs) | pairs min–max |\n",
+      std::printf("| system | elastic collisions/s | system collisions/s | ratio (median of %d pairs) | "
+                  "pairs min–max |\n",
                   repeats);
       std::printf("|---|---|---|---|---|\n");
       header = true;

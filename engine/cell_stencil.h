@@ -37,7 +37,8 @@ struct AxisRow {
 /// Inlined: GCC kept it out of line, and its three calls per walk were 4% of an elastic run's
 /// instructions (callgrind).
 template <int D>
-[[gnu::always_inline]] inline void periodic_row(AxisRow& row, const CellGrid<D>& grid, int axis, int first, int count, double length) {
+[[gnu::always_inline]] inline void periodic_row(AxisRow& row, const CellGrid<D>& grid, int axis, int first, int count,
+                                                double length) {
   row.size = 0;
   const int n = grid.count(axis);
   for (int q = 0; q < count; ++q)

@@ -107,8 +107,9 @@ inline BatchContact earliest_contact_batch(const double* const records[4], const
   __m256d live = _mm256_and_pd(_mm256_cmp_pd(b, zero, _CMP_LT_OQ),
                                _mm256_cmp_pd(lane_index, _mm256_set1_pd(static_cast<double>(lanes)), _CMP_LT_OQ));
   // the scalar test's filter: gap > −2b (best − now)(1 + 1e-9) cannot win (best = ∞ rejects nothing)
-  const __m256d reach = _mm256_mul_pd(_mm256_mul_pd(_mm256_mul_pd(_mm256_set1_pd(-2.0), b), _mm256_set1_pd(best_time - now)),
-                                      _mm256_set1_pd(1.0 + 1e-9));
+  const __m256d minus_2b = _mm256_mul_pd(_mm256_set1_pd(-2.0), b);
+  const __m256d reach =
+      _mm256_mul_pd(_mm256_mul_pd(minus_2b, _mm256_set1_pd(best_time - now)), _mm256_set1_pd(1.0 + 1e-9));
   live = _mm256_and_pd(live, _mm256_cmp_pd(gap, reach, _CMP_LE_OQ));
   if (_mm256_movemask_pd(live) == 0) return {};
   const __m256d v2sum = _mm256_fmadd_pd(vz, vz, _mm256_fmadd_pd(vx, vx, _mm256_mul_pd(vy, vy)));
@@ -117,8 +118,8 @@ inline BatchContact earliest_contact_batch(const double* const records[4], const
   live = _mm256_and_pd(live, _mm256_or_pd(touching, _mm256_cmp_pd(disc, zero, _CMP_GT_OQ)));
   if (_mm256_movemask_pd(live) == 0) return {};
   const __m256d s = _mm256_div_pd(gap, _mm256_sub_pd(_mm256_sqrt_pd(disc), b));
-  const __m256d time =
-      _mm256_blendv_pd(_mm256_set1_pd(__builtin_inf()), _mm256_add_pd(now4, _mm256_blendv_pd(s, zero, touching)), live);
+  const __m256d time = _mm256_blendv_pd(_mm256_set1_pd(__builtin_inf()),
+                                        _mm256_add_pd(now4, _mm256_blendv_pd(s, zero, touching)), live);
   // the lane of the smallest time; ties to the lowest lane
   __m256d least = _mm256_min_pd(time, _mm256_permute_pd(time, 0b0101));
   least = _mm256_min_pd(least, _mm256_permute2f128_pd(least, least, 0x01));

@@ -28,6 +28,12 @@ static_assert(offsetof(ParticleRecord<3>, local_time) == 3 * sizeof(double) &&
                   offsetof(ParticleRecord<3>, velocity) == 4 * sizeof(double),
               "the batched pair test reads (position, clock) and (velocity, counter) as 32-byte rows");
 
+/// A 3D record as the batched pair test reads it: two rows of four doubles, (x, y, z, t) and
+/// (v_x, v_y, v_z, the counter and cell bits), 64-byte aligned.
+inline const double* record_rows(const ParticleRecord<3>& record) {
+  return reinterpret_cast<const double*>(&record);
+}
+
 template <int D>
 struct ParticleStore {
   std::vector<ParticleRecord<D>> records;

@@ -69,7 +69,6 @@ struct SimulationCounters {
 template <int D, class Boundary, class Queue = CalendarQueue>
 class Simulation {
  public:
-
   using Coords = typename CellGrid<D>::Coords;
   using Slot = std::uint32_t;
 
@@ -408,8 +407,9 @@ class Simulation {
     std::array<Slot, capacity> slots;
     const ParticleRecord<D>& pi = p_.records[i];
     // i's rows with a zero fourth element (the clock and the counter bits stay out of the arithmetic)
-    const __m256d position_i = _mm256_blend_pd(_mm256_load_pd(pi.position.data()), _mm256_setzero_pd(), 0b1000);
-    const __m256d velocity_i = _mm256_blend_pd(_mm256_load_pd(pi.position.data() + 4), _mm256_setzero_pd(), 0b1000);
+    const double* rows_i = record_rows(pi);
+    const __m256d position_i = _mm256_blend_pd(_mm256_load_pd(rows_i), _mm256_setzero_pd(), 0b1000);
+    const __m256d velocity_i = _mm256_blend_pd(_mm256_load_pd(rows_i + 4), _mm256_setzero_pd(), 0b1000);
     alignas(32) double g[4] = {0.0, 0.0, 0.0, 0.0};
     if constexpr (Force)
       for (int k = 0; k < D; ++k) g[k] = settings_.acceleration[k];
@@ -420,7 +420,7 @@ class Simulation {
       auto gather = [&](std::int32_t k, const ImageState* image) __attribute__((always_inline)) {
         const ParticleRecord<D>& record = p_.records[static_cast<std::size_t>(k)];
         __builtin_prefetch(&record);
-        records[static_cast<std::size_t>(n)] = record.position.data();
+        records[static_cast<std::size_t>(n)] = record_rows(record);
         images_of[static_cast<std::size_t>(n)] = image;
         slots[static_cast<std::size_t>(n)] = static_cast<Slot>(k);
         n += static_cast<Slot>(k) != i;
