@@ -58,7 +58,7 @@ struct System {
 };
 
 // Run lengths: long enough that building the Simulation is < 10% of the timed loop and the whole
-// benchmark stays under ~12 minutes; N = 10^6 runs to τ = 22, past one relabelling (τ = 20), so that
+// benchmark stays under ~12 minutes (about 5 since session 4); N = 10^6 runs to τ = 22, past one relabelling (τ = 20), so that
 // its peak memory includes the relabelling's.
 const System systems[] = {
     {"elastic N=1e3 phi=0.3", Kind::elastic, 1000, 0.3, 1.0, 3e6, 4e5, ">= 1.2 M", "0.68 M", "0.13 M"},
@@ -330,8 +330,9 @@ std::string shell(const char* command) {
 void usage() {
   std::puts(
       "grainflow_bench [--quick] [--repeats R] [--only SUBSTRING] [--concurrent K]\n"
-      "  (default) full benchmark, ~10 min: every system of issue 3, median of R = 3 runs\n"
-      "  --quick       shorter runs, N = 1e6 skipped (~30 s)\n"
+      "  (default) full benchmark, ~5 min: every system of issue 3, median of R = 3 runs,\n"
+      "                then the HCS and shear targets as interleaved pairs with elastic\n"
+      "  --quick       shorter runs, N = 1e6 skipped (~20 s)\n"
       "  --only S      only the systems whose name contains S\n"
       "  --unsorted    keep the prepared labels (default: relabel along a Morton curve first)\n"
       "  --concurrent K  K independent simulations at once (one per core) against one alone:\n"
