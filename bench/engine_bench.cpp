@@ -58,8 +58,8 @@ struct System {
 };
 
 // Run lengths: long enough that building the Simulation is < 10% of the timed loop and the whole
-// benchmark stays under ~12 minutes (about 5 since session 4); N = 10^6 runs to τ = 22, past one relabelling (τ = 20), so that
-// its peak memory includes the relabelling's.
+// benchmark stays under ~12 minutes (about 5 since session 4); N = 10^6 runs to τ = 22, past one
+// relabelling (τ = 20), so that its peak memory includes the relabelling's.
 const System systems[] = {
     {"elastic N=1e3 phi=0.3", Kind::elastic, 1000, 0.3, 1.0, 3e6, 4e5, ">= 1.2 M", "0.68 M", "0.13 M"},
     {"elastic N=1e4 phi=0.3", Kind::elastic, 10000, 0.3, 1.0, 3e6, 4e5, ">= 1.2 M", "0.61 M", "0.13 M"},
