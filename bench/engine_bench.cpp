@@ -340,6 +340,9 @@ void usage() {
       "  Prepared states are cached in $GRAINFLOW_BENCH_CACHE (default /tmp/grainflow_bench_cache).");
 }
 
+/// Collisions per measured run of s (0: skipped in this mode).
+double collisions_per_run(const System& s, bool quick) { return quick ? s.collisions_quick : s.collisions_full; }
+
 /// The elastic system at the same N and φ that an inelastic or sheared system is compared with.
 const System* elastic_reference(const System& s) {
   for (const System& e : systems)
@@ -357,7 +360,7 @@ bool print_interleaved_ratios(const std::string& only, bool quick, int repeats) 
     if (s.kind == Kind::elastic) continue;
     if (!only.empty() && std::string(s.name).find(only) == std::string::npos) continue;
     const System* e = elastic_reference(s);
-    const double collisions = quick ? s.collisions_quick : s.collisions_full;
+    const double collisions = collisions_per_run(s, quick);
     if (e == nullptr || collisions <= 0 || !ensure_state(s) || !ensure_state(*e)) continue;
     if (!header) {
       std::printf("\nInterleaved against elastic at the same N (each repeat: elastic, then the system):\n\n");
@@ -369,7 +372,7 @@ bool print_interleaved_ratios(const std::string& only, bool quick, int repeats) 
     }
     std::vector<double> elastic, system, ratio;
     for (int r = 0; r < repeats; ++r) {
-      const Measurement a = run_children(*e, quick ? e->collisions_quick : e->collisions_full, 1).front();
+      const Measurement a = run_children(*e, collisions_per_run(*e, quick), 1).front();
       const Measurement b = run_children(s, collisions, 1).front();
       if (!a.ok || !b.ok) {
         std::printf("| %s | FAILED: %s |\n", s.name, a.ok ? b.message : a.message);
@@ -436,7 +439,7 @@ int main(int argc, char** argv) {
   std::fflush(stdout);
   for (const System& s : systems) {
     if (!only.empty() && std::string(s.name).find(only) == std::string::npos) continue;
-    const double collisions = quick ? s.collisions_quick : s.collisions_full;
+    const double collisions = collisions_per_run(s, quick);
     if (collisions <= 0) continue;
     if (concurrent && s.n > 100000) continue;  // two N = 1e6 runs together exceed the time budget
     if (!ensure_state(s)) {

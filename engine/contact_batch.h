@@ -30,7 +30,7 @@ namespace grainflow {
 
 /// i's state as the particles of one neighbour cell see it: its position less the cell's image
 /// shift and its velocity less the image's velocity shift, as rows (x, y, z, 0) — the fourth
-/// element is zero so that the padding lanes carry no garbage into the arithmetic.
+/// element is zero so that the unused fourth element of r and v stays a finite number.
 struct alignas(32) ImageState {
   double position[4];
   double velocity[4];

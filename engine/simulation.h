@@ -341,6 +341,10 @@ class Simulation {
     Slot partner = 0;
   };
 
+  /// Cells a scan collects before it tests them: ≥ any boundary's neighbourhood (Lees–Edwards: 33
+  /// cells), so that only the all-pairs test boundary makes a scan test in several rounds.
+  static constexpr int walk_cells_capacity = 64;
+
   /// An occupied cell of a walk: its first particle and the image of its particles.
   struct PendingCell {
     std::int32_t first;
@@ -355,10 +359,11 @@ class Simulation {
   template <PairMode Mode, class Walk>
   bool scan_neighbourhood(Slot i, Candidate& best, Walk&& walk) {
 #if GRAINFLOW_CONTACT_BATCH
-    if constexpr (batch_kernel_available<Mode>())
+    // the batched test: 3D records with a constant contact distance (engine/contact_batch.h)
+    if constexpr (D == 3 && Mode != PairMode::growing)
       if (settings_.batched_pair_test) return scan_neighbourhood_batched<Mode == PairMode::forced>(i, best, walk);
 #endif
-    constexpr int capacity = 64;  // ≥ any boundary's neighbourhood (Lees–Edwards: 33 cells)
+    constexpr int capacity = walk_cells_capacity;
     std::array<PendingCell, capacity> pending;
     int count = 0;
     auto flush = [&] {
@@ -381,13 +386,6 @@ class Simulation {
     return answered;
   }
 
-  /// Whether the pair test runs on four neighbours at once (engine/contact_batch.h): 3D records
-  /// with a constant contact distance, in builds with AVX2 + FMA.
-  template <PairMode Mode>
-  static constexpr bool batch_kernel_available() {
-    return GRAINFLOW_CONTACT_BATCH && D == 3 && Mode != PairMode::growing;
-  }
-
 #if GRAINFLOW_CONTACT_BATCH
   /// scan_neighbourhood with the batched pair test, in three passes:
   /// 1. the walk records every occupied cell's first particle and i's image state for that cell;
@@ -398,7 +396,7 @@ class Simulation {
   /// branch predictor cannot learn. The visitor stays small because the walks unroll it per cell.
   template <bool Force, class Walk>
   bool scan_neighbourhood_batched(Slot i, Candidate& best, Walk&& walk) {
-    constexpr int cell_capacity = 64;  // ≥ any boundary's neighbourhood (Lees–Edwards: 33 cells)
+    constexpr int cell_capacity = walk_cells_capacity;
     constexpr int capacity = 4 * cell_capacity;
     std::array<ImageState, cell_capacity> images;
     std::array<std::int32_t, cell_capacity> firsts;

@@ -2,9 +2,8 @@
 // (bit-identical event sequences) and the cell grid against an all-pairs neighbour scan.
 #include <catch2/catch.hpp>
 
-#include <tuple>
-
 #include <functional>
+#include <tuple>
 
 #include "engine/boundary_lees_edwards.h"
 #include "engine/boundary_thermal_walls.h"
