@@ -10,6 +10,12 @@
 // homogeneous cooling state, whose event rate falls by orders of magnitude during a run. This is
 // the structure of Smallenburg's EDMD queue and of Brown's calendar queue (Commun. ACM 31, 1220,
 // 1988).
+//
+// Each slot has one 16-byte QueueNode: its time and its links (its heap position while in the
+// heap). Which list holds a slot is not stored: it follows from the slot's bucket index
+// ⌊t/w⌋ and the current bucket and year, exactly as insert() chose it (a ≤ current: the heap;
+// a < year + B: bucket a mod B; else the overflow list), because a bucket is drained into the heap
+// when it becomes the current one and the overflow list is re-filed when the year moves on.
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -32,11 +38,8 @@ class CalendarQueue {
     while (buckets < 2 * slots) buckets *= 2;
     mask_ = buckets - 1;
     head_.assign(buckets + 1, none);
-    next_.assign(slots, none);
-    prev_.assign(slots, none);
-    list_.assign(slots, not_queued);
-    time_.assign(slots, never);
-    heap_.reset_shared(slots, time_);
+    node_.assign(slots, QueueNode{});
+    heap_.reset_shared(node_);
     count_ = 0;
     in_buckets_ = 0;
     in_overflow_ = 0;
@@ -47,32 +50,32 @@ class CalendarQueue {
     moved_ = 0;
   }
 
-  std::size_t slots() const { return time_.size(); }
+  std::size_t slots() const { return node_.size(); }
   bool empty() const { return count_ == 0; }
   std::size_t size() const { return count_; }
-  double time_of(Slot s) const { return time_[s]; }
-  bool contains(Slot s) const { return list_[s] != not_queued; }
+  double time_of(Slot s) const { return node_[s].time; }
+  bool contains(Slot s) const { return node_[s].time != never; }
   double bucket_width() const { return width_; }
 
   /// Schedules slot s at time t, replacing any earlier entry; t = never removes it.
   void update(Slot s, double t) {
     remove(s);
     if (t == never) return;
-    time_[s] = t;
+    node_[s].time = t;
     ++count_;
     insert(s);
   }
 
   void remove(Slot s) {
-    const std::uint32_t where = list_[s];
-    if (where == not_queued) return;
+    const double t = node_[s].time;
+    if (t == never) return;
+    const std::uint32_t where = list_of(t);
     if (where == in_heap) {
       heap_.remove(s);
     } else {
       unlink(s, where);
     }
-    list_[s] = not_queued;
-    time_[s] = never;
+    node_[s].time = never;
     --count_;
   }
 
@@ -80,10 +83,7 @@ class CalendarQueue {
   /// keep theirs. Every queued slot is re-filed under the same width, bucket and year, so the pop
   /// sequence is that of the renamed slots.
   void permute(const std::vector<Slot>& order) {
-    apply_permutation(order, [&](std::size_t a, std::size_t b) {
-      std::swap(time_[a], time_[b]);
-      std::swap(list_[a], list_[b]);
-    });
+    apply_permutation(order, [&](std::size_t a, std::size_t b) { std::swap(node_[a].time, node_[b].time); });
     refile_queued();
   }
 
@@ -100,7 +100,6 @@ class CalendarQueue {
 
  private:
   static constexpr std::uint32_t none = 0xFFFFFFFFu;
-  static constexpr std::uint32_t not_queued = 0xFFFFFFFFu;
   static constexpr std::uint32_t in_heap = 0xFFFFFFFEu;
   // Rebuild when a year's mean bucket load leaves [low, high] (target 2 events per bucket).
   static constexpr double load_low = 0.25, load_high = 8.0, load_target = 2.0;
@@ -108,41 +107,46 @@ class CalendarQueue {
   std::int64_t bucket_index(double t) const { return static_cast<std::int64_t>(std::floor(t / width_)); }
   std::uint32_t overflow() const { return static_cast<std::uint32_t>(mask_ + 1); }
 
+  /// Where a slot queued at time t is: in_heap, a bucket, or overflow() (the rule of insert).
+  std::uint32_t list_of(double t) const {
+    const std::int64_t a = bucket_index(t);
+    if (a <= current_) return in_heap;
+    return a < year_ + static_cast<std::int64_t>(mask_ + 1)
+               ? static_cast<std::uint32_t>(a & static_cast<std::int64_t>(mask_))
+               : overflow();
+  }
+
   void insert(Slot s) {
-    const std::int64_t a = bucket_index(time_[s]);
-    if (a <= current_) {
-      list_[s] = in_heap;
+    const std::uint32_t where = list_of(node_[s].time);
+    if (where == in_heap) {
       heap_.insert(s);
-      return;
+    } else {
+      link(s, where);
     }
-    const std::uint32_t where = a < year_ + static_cast<std::int64_t>(mask_ + 1)
-                                    ? static_cast<std::uint32_t>(a & static_cast<std::int64_t>(mask_))
-                                    : overflow();
-    link(s, where);
   }
 
   void link(Slot s, std::uint32_t where) {
     ++(where == overflow() ? in_overflow_ : in_buckets_);
-    list_[s] = where;
-    prev_[s] = none;
-    next_[s] = head_[where];
-    if (head_[where] != none) prev_[head_[where]] = s;
+    QueueNode& node = node_[s];
+    node.prev = none;
+    node.link = head_[where];
+    if (node.link != none) node_[node.link].prev = s;
     head_[where] = s;
   }
 
   void unlink(Slot s, std::uint32_t where) {
     --(where == overflow() ? in_overflow_ : in_buckets_);
-    if (prev_[s] != none) next_[prev_[s]] = next_[s]; else head_[where] = next_[s];
-    if (next_[s] != none) prev_[next_[s]] = prev_[s];
+    const QueueNode& node = node_[s];
+    if (node.prev != none) node_[node.prev].link = node.link; else head_[where] = node.link;
+    if (node.link != none) node_[node.link].prev = node.prev;
   }
 
   /// Moves every slot of list `where` into the heap (its bucket has become the current one).
   std::size_t drain_into_heap(std::uint32_t where) {
     std::size_t n = 0;
     for (Slot s = head_[where]; s != none;) {
-      const Slot nxt = next_[s];
-      list_[s] = in_heap;
-      heap_.insert(s);
+      const Slot nxt = node_[s].link;
+      heap_.insert(s);  // overwrites the link with the heap position
       s = nxt;
       ++n;
     }
@@ -157,7 +161,7 @@ class CalendarQueue {
     head_[overflow()] = none;
     in_overflow_ = 0;
     while (s != none) {
-      const Slot nxt = next_[s];
+      const Slot nxt = node_[s].link;
       insert(s);
       s = nxt;
     }
@@ -181,7 +185,7 @@ class CalendarQueue {
 
   void jump_to_overflow_minimum() {
     double t_min = never;
-    for (Slot s = head_[overflow()]; s != none; s = next_[s]) t_min = std::min(t_min, time_[s]);
+    for (Slot s = head_[overflow()]; s != none; s = node_[s].link) t_min = std::min(t_min, node_[s].time);
     current_ = bucket_index(t_min);
     year_ = current_;
     redistribute_overflow();
@@ -200,8 +204,7 @@ class CalendarQueue {
   /// Re-files every queued slot under a new bucket width.
   void rebuild(double new_width) {
     double t_min = never;
-    for (Slot s = 0; s < time_.size(); ++s)
-      if (list_[s] != not_queued) t_min = std::min(t_min, time_[s]);
+    for (const QueueNode& node : node_) t_min = std::min(t_min, node.time);
     width_ = new_width;
     current_ = bucket_index(t_min);
     year_ = current_;
@@ -212,19 +215,17 @@ class CalendarQueue {
   /// current width, bucket and year. The pop sequence does not depend on the order of filing: the
   /// heap orders by (time, slot), and a bucket's list is drained whole into it.
   void refile_queued() {
-    heap_.reset_shared(time_.size(), time_);
+    heap_.reset_shared(node_);
     std::fill(head_.begin(), head_.end(), none);
     in_buckets_ = 0;
     in_overflow_ = 0;
-    for (Slot s = 0; s < time_.size(); ++s)
-      if (list_[s] != not_queued) insert(s);
+    for (Slot s = 0; s < node_.size(); ++s)
+      if (node_[s].time != never) insert(s);
   }
 
   std::size_t mask_ = 0;
   std::vector<std::uint32_t> head_;  // B bucket heads, then the overflow head
-  std::vector<Slot> next_, prev_;
-  std::vector<std::uint32_t> list_;  // which list a slot is in (bucket, overflow, heap, none)
-  std::vector<double> time_;
+  std::vector<QueueNode> node_;      // per slot: time (never: not queued) and links
   BinaryHeapQueue heap_;             // the current bucket, sorted
   std::size_t count_ = 0, in_buckets_ = 0, in_overflow_ = 0;  // queued; in year buckets; in overflow
   double width_ = 1.0;

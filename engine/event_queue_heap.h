@@ -11,48 +11,61 @@
 
 namespace grainflow {
 
+/// A slot's entry in a queue: its event time and where it sits. In a heap, `link` is the slot's
+/// position in the heap; in a calendar bucket's list, `link` and `prev` are its neighbours. One
+/// 16-byte entry per slot instead of separate arrays of times, positions and links: at N ≥ 10^5
+/// each of those was a cache miss of its own at every queue update (cachegrind, bench/RESULTS.md).
+struct QueueNode {
+  double time = never;
+  std::uint32_t link = 0xFFFFFFFFu;
+  std::uint32_t prev = 0xFFFFFFFFu;
+};
+static_assert(sizeof(QueueNode) == 16, "four queue entries to a cache line");
+
 class BinaryHeapQueue {
  public:
   using Slot = std::uint32_t;
   static constexpr std::uint32_t absent = 0xFFFFFFFFu;
 
   void reset(std::size_t slots, double /*event_spacing_hint*/ = 0.0) {
-    time_.assign(slots, never);
-    reset_indices(slots, time_.data());
+    own_.assign(slots, QueueNode{});
+    reset_indices(slots, own_.data());
   }
 
-  /// As reset, but the slot times live in `times` (size ≥ slots), owned and written by the caller:
-  /// the calendar queue's current-bucket heap reads the calendar's own times instead of keeping a
-  /// second copy of every slot's time (8 bytes per particle). Only insert, remove, top and
-  /// top_time may be used then, and a queued slot's time must not change while it is queued.
-  void reset_shared(std::size_t slots, const std::vector<double>& times) {
-    time_.clear();
-    time_.shrink_to_fit();
-    reset_indices(slots, times.data());
+  /// As reset, but the slots' entries live in `nodes` (size ≥ slots), owned by the caller: the
+  /// calendar queue's current-bucket heap reads the calendar's own times and keeps each slot's heap
+  /// position in the slot's link, which a slot in the heap does not need for a list. Only insert,
+  /// remove, top and top_time may be used then, and a queued slot's time must not change while it
+  /// is queued.
+  void reset_shared(std::vector<QueueNode>& nodes) {
+    own_.clear();
+    own_.shrink_to_fit();
+    reset_indices(nodes.size(), nodes.data());
   }
 
-  std::size_t slots() const { return position_.size(); }
+  std::size_t slots() const { return slots_; }
   bool empty() const { return heap_.empty(); }
   std::size_t size() const { return heap_.size(); }
   Slot top() const { return heap_.front(); }
-  double top_time() const { return heap_.empty() ? never : times_[heap_.front()]; }
-  double time_of(Slot s) const { return times_[s]; }
-  bool contains(Slot s) const { return position_[s] != absent; }
+  double top_time() const { return heap_.empty() ? never : nodes_[heap_.front()].time; }
+  double time_of(Slot s) const { return nodes_[s].time; }
+  /// Own entries only (a shared slot's link is a list link while it is outside the heap).
+  bool contains(Slot s) const { return nodes_[s].link != absent; }
 
-  /// Renames the slots (own times only): afterwards slot k holds the event slot order[k] held;
+  /// Renames the slots (own entries only): afterwards slot k holds the event slot order[k] held;
   /// slots ≥ order.size() keep theirs. The pop sequence is that of the renamed slots.
   void permute(const std::vector<Slot>& order) {
-    apply_permutation(order, [&](std::size_t a, std::size_t b) { std::swap(time_[a], time_[b]); });
-    reset_indices(time_.size(), time_.data());
-    for (Slot s = 0; s < time_.size(); ++s)
-      if (time_[s] != never) insert(s);
+    apply_permutation(order, [&](std::size_t a, std::size_t b) { std::swap(own_[a].time, own_[b].time); });
+    reset_indices(own_.size(), own_.data());
+    for (Slot s = 0; s < own_.size(); ++s)
+      if (own_[s].time != never) insert(s);
   }
 
   /// Queues slot s, which must not be queued, at its current time.
   void insert(Slot s) {
-    position_[s] = static_cast<std::uint32_t>(heap_.size());
+    nodes_[s].link = static_cast<std::uint32_t>(heap_.size());
     heap_.push_back(s);
-    sift_up(position_[s]);
+    sift_up(nodes_[s].link);
   }
 
   /// Schedules slot s at time t, replacing any earlier entry; t = never removes it.
@@ -61,41 +74,46 @@ class BinaryHeapQueue {
       remove(s);
       return;
     }
-    const double old = time_[s];
-    time_[s] = t;
-    if (position_[s] == absent) {
+    const double old = own_[s].time;
+    own_[s].time = t;
+    if (own_[s].link == absent) {
       insert(s);
     } else if (t < old || (t == old)) {
-      sift_up(position_[s]);
+      sift_up(own_[s].link);
     } else {
-      sift_down(position_[s]);
+      sift_down(own_[s].link);
     }
   }
 
+  /// Removes slot s, which must be queued in the heap when the entries are shared.
   void remove(Slot s) {
-    const std::uint32_t p = position_[s];
+    const std::uint32_t p = nodes_[s].link;
     if (p == absent) return;
     const Slot last = heap_.back();
     heap_.pop_back();
-    position_[s] = absent;
-    if (!time_.empty()) time_[s] = never;
+    nodes_[s].link = absent;
+    if (!own_.empty()) own_[s].time = never;
     if (last != s) {
       heap_[p] = last;
-      position_[last] = p;
+      nodes_[last].link = p;
       sift_up(p);
-      sift_down(position_[last]);
+      sift_down(nodes_[last].link);
     }
   }
 
  private:
-  void reset_indices(std::size_t slots, const double* times) {
+  void reset_indices(std::size_t slots, QueueNode* nodes) {
     heap_.clear();
     heap_.reserve(slots);  // address space only: pages are touched as the heap grows
-    position_.assign(slots, absent);
-    times_ = times;
+    slots_ = slots;
+    nodes_ = nodes;
+    for (std::size_t s = 0; s < slots; ++s) nodes_[s].link = absent;
   }
 
-  bool before(Slot a, Slot b) const { return times_[a] < times_[b] || (times_[a] == times_[b] && a < b); }
+  bool before(Slot a, Slot b) const {
+    const double ta = nodes_[a].time, tb = nodes_[b].time;
+    return ta < tb || (ta == tb && a < b);
+  }
 
   void sift_up(std::uint32_t p) {
     const Slot s = heap_[p];
@@ -103,11 +121,11 @@ class BinaryHeapQueue {
       const std::uint32_t parent = (p - 1) / 2;
       if (!before(s, heap_[parent])) break;
       heap_[p] = heap_[parent];
-      position_[heap_[p]] = p;
+      nodes_[heap_[p]].link = p;
       p = parent;
     }
     heap_[p] = s;
-    position_[s] = p;
+    nodes_[s].link = p;
   }
 
   void sift_down(std::uint32_t p) {
@@ -119,17 +137,17 @@ class BinaryHeapQueue {
       if (child + 1 < n && before(heap_[child + 1], heap_[child])) ++child;
       if (!before(heap_[child], s)) break;
       heap_[p] = heap_[child];
-      position_[heap_[p]] = p;
+      nodes_[heap_[p]].link = p;
       p = child;
     }
     heap_[p] = s;
-    position_[s] = p;
+    nodes_[s].link = p;
   }
 
   std::vector<Slot> heap_;
-  std::vector<double> time_;  ///< own slot times (empty when shared)
-  std::vector<std::uint32_t> position_;
-  const double* times_ = nullptr;  ///< time_.data() or the caller's times
+  std::vector<QueueNode> own_;  ///< own entries (empty when shared)
+  QueueNode* nodes_ = nullptr;  ///< own_.data() or the caller's entries
+  std::size_t slots_ = 0;
 };
 
 }  // namespace grainflow

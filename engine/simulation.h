@@ -84,11 +84,8 @@ class Simulation {
     boundary_.attach_grid(grid_, settings_.min_cell_side);
     boundary_.start_epoch(now_);
     has_force_ = settings_.acceleration.squaredNorm() > 0.0;
-    kind_.assign(n, EventKind::none);
-    partner_.assign(n, 0);
-    partner_counter_.assign(n, 0);
-    collision_time_.assign(n, never);
-    aux_.assign(n, 0);
+    candidate_.assign(n, HeldCandidate{});
+    scheduled_.assign(n, ScheduledEvent{});
     labels_.resize(n);
     for (std::size_t i = 0; i < n; ++i) labels_[i] = static_cast<std::uint32_t>(i);
     for (std::size_t i = 0; i < n; ++i) p_.local_time(i) = now_;
@@ -188,16 +185,13 @@ class Simulation {
     });
     apply_permutation(order, [&](std::size_t a, std::size_t b) {
       p_.swap_slots(a, b);
-      std::swap(kind_[a], kind_[b]);
-      std::swap(partner_[a], partner_[b]);
-      std::swap(partner_counter_[a], partner_counter_[b]);
-      std::swap(collision_time_[a], collision_time_[b]);
-      std::swap(aux_[a], aux_[b]);
+      std::swap(candidate_[a], candidate_[b]);
+      std::swap(scheduled_[a], scheduled_[b]);
       std::swap(labels_[a], labels_[b]);
     });
     queue_.permute(order);  // the system slot (after the particles') keeps its place
     const std::vector<std::uint32_t> new_slot = inverse_permutation(order);
-    for (Slot& partner : partner_) partner = new_slot[partner];
+    for (HeldCandidate& held : candidate_) held.partner = new_slot[held.partner];
     grid_.clear();
     for (std::size_t i = 0; i < p_.size(); ++i) grid_.insert(static_cast<std::int32_t>(i), p_.cell(i));
   }
@@ -345,8 +339,9 @@ class Simulation {
 
   template <PairMode Mode>
   void predict_after_crossing_with(Slot i, const Coords& c, int axis, int direction) {
-    Candidate best{collision_time_[i], partner_[i]};
-    if (best.time != never && p_.counter(best.partner) != partner_counter_[i]) {
+    const HeldCandidate held = candidate_[i];
+    Candidate best{held.time, held.partner};
+    if (best.time != never && p_.counter(best.partner) != held.partner_counter) {
       predict_with<Mode>(i);  // the candidate's partner has changed course: nothing from the last scan holds
       return;
     }
@@ -361,13 +356,30 @@ class Simulation {
       predict_with<Mode>(i);
       return;
     }
-    if (best.partner != partner_[i] || best.time != collision_time_[i]) keep_candidate(i, best);
+    if (best.partner != held.partner || best.time != held.time) keep_candidate(i, best);
     schedule(i, c);
   }
 
   struct Candidate {
     double time = never;  ///< absolute time of the earliest collision found
     Slot partner = 0;
+  };
+
+  /// i's collision candidate as the event table keeps it: with the partner's collision counter at
+  /// the prediction, which tells at the event whether the partner has changed course since. One
+  /// 16-byte entry instead of three arrays: at N ≥ 10^5 each array was a cache miss of its own
+  /// at every prediction and every collision (cachegrind, bench/RESULTS.md).
+  struct HeldCandidate {
+    double time = never;  ///< absolute time (never: none)
+    Slot partner = 0;
+    std::uint32_t partner_counter = 0;
+  };
+  static_assert(sizeof(HeldCandidate) == 16, "four candidates to a cache line");
+
+  /// The kind of i's queued event and its detail, read together when the event comes up.
+  struct ScheduledEvent {
+    EventKind kind = EventKind::none;
+    std::uint8_t aux = 0;  ///< crossing: 2·axis + (direction > 0); wall: direction > 0
   };
 
   /// Cells a scan collects before it tests them: ≥ any boundary's neighbourhood (Lees–Edwards: 33
@@ -571,9 +583,7 @@ class Simulation {
   }
 
   void keep_candidate(Slot i, const Candidate& best) {
-    collision_time_[i] = best.time;
-    partner_[i] = best.partner;
-    partner_counter_[i] = best.time == never ? 0 : p_.counter(best.partner);
+    candidate_[i] = {best.time, best.partner, best.time == never ? 0 : p_.counter(best.partner)};
   }
 
   /// i's event: the earliest of its collision candidate, leaving cell c and a wall.
@@ -598,22 +608,24 @@ class Simulation {
       aux = w.direction > 0 ? 1 : 0;
     }
     double t = kind == EventKind::none ? never : now_ + best;
-    if (collision_time_[i] < t || (collision_time_[i] == t && t != never)) {
-      t = collision_time_[i];
+    const double collision_time = candidate_[i].time;
+    if (collision_time < t || (collision_time == t && t != never)) {
+      t = collision_time;
       kind = EventKind::collision;
     }
-    kind_[i] = kind;
-    aux_[i] = aux;
+    scheduled_[i] = {kind, aux};
     GRAINFLOW_TIME_PHASE(queue_update);
     queue_.update(i, t);
   }
 
   void process(Slot i) {
-    switch (kind_[i]) {
+    const ScheduledEvent event = scheduled_[i];
+    switch (event.kind) {
       case EventKind::collision: {
-        const Slot j = partner_[i];
+        const HeldCandidate held = candidate_[i];
+        const Slot j = held.partner;
         advance(i);
-        if (p_.counter(j) != partner_counter_[i]) {  // stale: the partner changed course since
+        if (p_.counter(j) != held.partner_counter) {  // stale: the partner changed course since
           predict(i);
           return;
         }
@@ -624,17 +636,17 @@ class Simulation {
         advance(i);
         Coords c = grid_.coords(p_.cell(i));
         grid_.remove(static_cast<std::int32_t>(i), p_.cell(i));
-        boundary_.cross_face(grid_, c, static_cast<int>(aux_[i] / 2), (aux_[i] % 2) ? +1 : -1, p_.position(i),
+        boundary_.cross_face(grid_, c, static_cast<int>(event.aux / 2), (event.aux % 2) ? +1 : -1, p_.position(i),
                              p_.velocity(i), now_);
         p_.cell(i) = grid_.linear(c);
         grid_.insert(static_cast<std::int32_t>(i), p_.cell(i));
-        predict_after_crossing(i, c, static_cast<int>(aux_[i] / 2), (aux_[i] % 2) ? +1 : -1);
+        predict_after_crossing(i, c, static_cast<int>(event.aux / 2), (event.aux % 2) ? +1 : -1);
         return;
       }
       case EventKind::wall: {
         advance(i);
-        WallRecord<D> rec{now_, i, static_cast<int>(aux_[i]), p_.position(i), p_.velocity(i), p_.velocity(i)};
-        boundary_.wall_collide(aux_[i] ? +1 : -1, p_.velocity(i));
+        WallRecord<D> rec{now_, i, static_cast<int>(event.aux), p_.position(i), p_.velocity(i), p_.velocity(i)};
+        boundary_.wall_collide(event.aux ? +1 : -1, p_.velocity(i));
         rec.velocity_after = p_.velocity(i);
         ++p_.counter(i);
         ++wall_hits_;
@@ -722,12 +734,9 @@ class Simulation {
   double start_time_ = 0.0;
   double epoch_end_ = never;  ///< when the boundary's cells next change (never: fixed cells)
   Slot system_slot_ = 0;
-  std::vector<EventKind> kind_;
-  std::vector<Slot> partner_;
-  std::vector<std::uint32_t> partner_counter_;
-  std::vector<double> collision_time_;  ///< absolute time of i's collision candidate (never: none)
+  std::vector<HeldCandidate> candidate_;   ///< i's collision candidate (16 bytes, 4 to a cache line)
+  std::vector<ScheduledEvent> scheduled_;  ///< what i's queued event is
   std::vector<std::uint32_t> labels_;  ///< label of the particle in each slot (relabel_spatially)
-  std::vector<std::uint8_t> aux_;  ///< crossing: 2·axis + (direction > 0); wall: direction > 0
   std::vector<Observer<D>*> collision_observers_, wall_observers_, all_observers_;
   std::uint64_t collisions_ = 0, events_ = 0, elastic_by_tc_ = 0, wall_hits_ = 0;
   std::uint64_t collision_trigger_ = 0;
