@@ -497,6 +497,14 @@ int main(int argc, char** argv) {
   std::printf("# grainflow engine benchmark (%s)\n\n", quick ? "quick" : "full");
   std::printf("- machine: %s, %s logical CPUs\n", shell("lscpu | sed -n 's/^Model name: *//p'").c_str(),
               shell("nproc").c_str());
+  // "AMD EPYC" names several generations: this VM class has run on Zen 4 (family 25 model 17) and
+  // Zen 3 (model 1), and the full runs of sessions 6 and 7 on them differed by 1.8× at N = 10^3 and
+  // 3.2× at N = 10^5 (bench/RESULTS.md): a rate means little without the CPU it was measured on
+  std::printf("- cpu: family %s model %s, %s MHz, L2 %s, L3 %s\n",
+              shell("sed -n 's/^cpu family[[:space:]]*: //p' /proc/cpuinfo | head -1").c_str(),
+              shell("sed -n 's/^model[[:space:]]*: //p' /proc/cpuinfo | head -1").c_str(),
+              shell("sed -n 's/^cpu MHz[[:space:]]*: //p' /proc/cpuinfo | head -1").c_str(),
+              shell("lscpu | sed -n 's/^L2 cache: *//p'").c_str(), shell("lscpu | sed -n 's/^L3 cache: *//p'").c_str());
   std::printf("- date: %s\n", shell("date -u '+%Y-%m-%d %H:%M UTC'").c_str());
   std::printf("- commit: %s%s\n", shell("git -C " GRAINFLOW_SOURCE_DIR " rev-parse --short HEAD 2>/dev/null").c_str(),
               shell("git -C " GRAINFLOW_SOURCE_DIR " status --porcelain --untracked-files=no 2>/dev/null").empty()
