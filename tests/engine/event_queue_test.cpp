@@ -74,6 +74,49 @@ TEMPLATE_TEST_CASE("event queue pops in (time, slot) order under random updates"
   }
 }
 
+// The calendar does not store which list a slot is in: remove() derives it from the slot's time,
+// the current bucket and the year. Events far beyond the year sit in the overflow list, are
+// removed from it and re-filed when the queue jumps to them and when the year rolls over; any slot
+// removed on the way must come out of the list it is really in, or the pops go wrong.
+TEMPLATE_TEST_CASE("events beyond the year are removed from the right list and popped in order", "[unit][queue]",
+                   BinaryHeapQueue, CalendarQueue) {
+  constexpr std::uint32_t slots = 200;
+  TestType queue;
+  queue.reset(slots, 1e-3);  // a year of 512 buckets of 2·10^-3: 1.024 time units
+  std::set<std::pair<double, std::uint32_t>> reference;
+  Rng rng(11);
+  auto schedule = [&](std::uint32_t s, double t) {
+    for (auto it = reference.begin(); it != reference.end(); ++it)
+      if (it->second == s) {
+        reference.erase(it);
+        break;
+      }
+    if (t != never) reference.insert({t, s});
+    queue.update(s, t);
+  };
+  // three clusters, each far beyond the year of the one before: every slot starts in the overflow
+  for (std::uint32_t s = 0; s < slots; ++s) schedule(s, 100.0 * (1 + s % 3) + rng.uniform());
+  schedule(slots - 1, never);  // the overflow list's head (filed last)
+  for (std::uint32_t s = 0; s < slots; s += 7) schedule(s, never);  // and others from inside it
+  while (!reference.empty()) {
+    REQUIRE(queue.size() == reference.size());
+    const auto expected = *reference.begin();
+    REQUIRE(queue.top_time() == expected.first);
+    REQUIRE(queue.top() == expected.second);
+    schedule(expected.second, never);
+    // after each jump, move a later slot (in a bucket, the heap or the overflow list) or drop it
+    if (rng.uniform() < 0.3) {
+      const auto other = static_cast<std::uint32_t>(rng.uniform() * slots);
+      if (rng.uniform() < 0.5) {
+        schedule(other, never);
+      } else {
+        schedule(other, expected.first + rng.uniform() * (rng.uniform() < 0.5 ? 0.5 : 150.0));
+      }
+    }
+  }
+  CHECK(queue.empty());
+}
+
 TEMPLATE_TEST_CASE("equal times are broken by slot number", "[unit][queue]", BinaryHeapQueue, CalendarQueue) {
   TestType queue;
   queue.reset(10, 1.0);
