@@ -11,7 +11,12 @@ export CCACHE_BASEDIR="$here"  # ccache hits across clones
 build="${GRAINFLOW_SANITIZE_DIR:-$here/build-sanitize}"
 jobs="${GRAINFLOW_JOBS:-2}"
 mkdir -p "$build"
-cmake -S "$here" -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DGRAINFLOW_SANITIZE=ON \
+# -g1 (line tables, enough for symbolised reports) instead of -g: with -g one test file took 290 s
+# to compile under ASan + UBSan on the session-7 machine, and this job dominated CI's time. -O2
+# stays: at -O1 GCC does not contract a·b + c into an FMA, and the scalar pair test then no longer
+# gives the batched test's trajectories bit for bit (the test of that fails, as it should).
+cmake -S "$here" -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O2 -g1 -DNDEBUG" \
+  -DGRAINFLOW_SANITIZE=ON \
   -DGRAINFLOW_BUILD_RENDER=OFF -DGRAINFLOW_BUILD_BENCH=OFF -DGRAINFLOW_WERROR=ON \
   > "$build/configure.log" 2>&1 || { cat "$build/configure.log"; exit 1; }
 
