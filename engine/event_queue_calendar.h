@@ -99,7 +99,7 @@ class CalendarQueue {
   }
 
  private:
-  static constexpr std::uint32_t none = 0xFFFFFFFFu;
+  static constexpr std::uint32_t none = QueueNode::none;
   static constexpr std::uint32_t in_heap = 0xFFFFFFFEu;
   // Rebuild when a year's mean bucket load leaves [low, high] (target 2 events per bucket).
   static constexpr double load_low = 0.25, load_high = 8.0, load_target = 2.0;

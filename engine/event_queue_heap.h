@@ -16,25 +16,27 @@ namespace grainflow {
 /// 16-byte entry per slot instead of separate arrays of times, positions and links: at N ≥ 10^5
 /// each of those was a cache miss of its own at every queue update (cachegrind, bench/RESULTS.md).
 struct QueueNode {
+  static constexpr std::uint32_t none = 0xFFFFFFFFu;  ///< no neighbour; not in the heap
   double time = never;
-  std::uint32_t link = 0xFFFFFFFFu;
-  std::uint32_t prev = 0xFFFFFFFFu;
+  std::uint32_t link = none;
+  std::uint32_t prev = none;
 };
 static_assert(sizeof(QueueNode) == 16, "four queue entries to a cache line");
 
 class BinaryHeapQueue {
  public:
   using Slot = std::uint32_t;
-  static constexpr std::uint32_t absent = 0xFFFFFFFFu;
+  static constexpr std::uint32_t absent = QueueNode::none;
 
   void reset(std::size_t slots, double /*event_spacing_hint*/ = 0.0) {
-    own_.assign(slots, QueueNode{});
+    own_.assign(slots, QueueNode{});  // every link absent
     reset_indices(slots, own_.data());
   }
 
   /// As reset, but the slots' entries live in `nodes` (size ≥ slots), owned by the caller: the
   /// calendar queue's current-bucket heap reads the calendar's own times and keeps each slot's heap
-  /// position in the slot's link, which a slot in the heap does not need for a list. Only insert,
+  /// position in the slot's link, which a slot in the heap does not need for a list (the heap sets a
+  /// slot's link when the slot enters it and reads only the links of its own slots). Only insert,
   /// remove, top and top_time may be used then, and a queued slot's time must not change while it
   /// is queued.
   void reset_shared(std::vector<QueueNode>& nodes) {
@@ -56,6 +58,7 @@ class BinaryHeapQueue {
   /// slots ≥ order.size() keep theirs. The pop sequence is that of the renamed slots.
   void permute(const std::vector<Slot>& order) {
     apply_permutation(order, [&](std::size_t a, std::size_t b) { std::swap(own_[a].time, own_[b].time); });
+    for (QueueNode& node : own_) node.link = absent;  // the old heap positions
     reset_indices(own_.size(), own_.data());
     for (Slot s = 0; s < own_.size(); ++s)
       if (own_[s].time != never) insert(s);
@@ -107,7 +110,6 @@ class BinaryHeapQueue {
     heap_.reserve(slots);  // address space only: pages are touched as the heap grows
     slots_ = slots;
     nodes_ = nodes;
-    for (std::size_t s = 0; s < slots; ++s) nodes_[s].link = absent;
   }
 
   bool before(Slot a, Slot b) const {
