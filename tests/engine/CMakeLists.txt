@@ -2,6 +2,7 @@ grainflow_add_tests(grainflow_engine_tests unit
   predict_test.cpp
   event_queue_test.cpp
   simulation_equivalence_test.cpp
+  batched_pair_equivalence_test.cpp
   initial_state_test.cpp
   config_test.cpp
   run_file_test.cpp
