@@ -95,14 +95,19 @@ class LeesEdwardsBoundary {
     return c;
   }
 
+  /// As AxisAlignedCells::cell_exit. An exit through the moving x faces later than `horizon` is
+  /// reported as never without its roots (stays_inside_until): in a sheared run the collision
+  /// candidate is usually earlier, and the quadratic exit was 5% of the instructions (callgrind).
   ExitPrediction cell_exit(const CellGrid<D>& grid, const Coords& c, int axis, const Vec<D>& x, const Vec<D>& v,
-                           const Vec<D>& g, bool forced, double t) const {
+                           const Vec<D>& g, bool forced, double t, double horizon) const {
     if (forced) throw std::logic_error("Lees–Edwards cells do not support a body force");
     if (axis != 0) return axis_aligned_exit<D>(grid, c, axis, x, v, g, false);
     // ξ(t + τ) = ξ + (v_x − s v_y − γ̇ (y − L_y/2)) τ − γ̇ v_y τ²: the faces tilt while y changes
     const double s = tilt(t), height = x[1] - 0.5 * box_[1];
-    return interval_exit(x[0] - s * height, v[0] - s * v[1] - shear_rate_ * height, -2.0 * shear_rate_ * v[1],
-                         grid.lower(0, c[0]), grid.upper(0, c[0]));
+    const double xi = x[0] - s * height, u = v[0] - s * v[1] - shear_rate_ * height, a = -2.0 * shear_rate_ * v[1];
+    const double lo = grid.lower(0, c[0]), hi = grid.upper(0, c[0]);
+    if (horizon != never && stays_inside_until(xi, u, a, lo, hi, horizon)) return {};
+    return interval_exit(xi, u, a, lo, hi);
   }
 
   void pair(const Vec<D>& ri, const Vec<D>& vi, const Vec<D>& rj, const Vec<D>& vj, double t, Vec<D>& r,

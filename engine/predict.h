@@ -92,6 +92,18 @@ inline ExitPrediction interval_exit(double x, double v, double g, double lo, dou
   return up != never ? ExitPrediction{up, +1} : ExitPrediction{};
 }
 
+/// True if the flight x + v s + ½ g s² certainly stays strictly inside (lo, hi) for 0 ≤ s ≤ horizon:
+/// its displacement is at most (|v| + ½|g| s) s, checked against the nearer face with margins of
+/// 1e-9 — far above the round-off of interval_exit's roots, even near a tangent flight, where a root
+/// can be off by ~√ε relative but only where the displacement bound is within ~ε of the room. Then
+/// interval_exit's delay is later than the horizon, and a caller that only needs exits before it
+/// (Simulation::schedule: an exit later than the collision candidate never wins) can skip the roots.
+inline bool stays_inside_until(double x, double v, double g, double lo, double hi, double horizon) {
+  const double room = std::min(x - lo, hi - x);
+  const double h = horizon * (1.0 + 1e-9);
+  return (std::abs(v) + 0.5 * std::abs(g) * h) * h < room * (1.0 - 1e-9);
+}
+
 /// interval_exit for g = 0 without the general quadratic: the same arithmetic, so the same result.
 inline ExitPrediction ballistic_exit(double x, double v, double lo, double hi) {
   if (v > 0.0) return {std::max(0.0, (hi - x) / v), +1};

@@ -590,11 +590,17 @@ class Simulation {
   void schedule(Slot i, const Coords& c) {
     const Vec<D>& xi = p_.position(i);
     const Vec<D>& vi = p_.velocity(i);
+    const double collision_time = candidate_[i].time;
+    // An exit later than the collision candidate cannot be the event (the candidate also wins a
+    // tie), so the boundary may skip computing it. T − now is exact for now ≤ T ≤ 2 now (Sterbenz)
+    // and the boundary's margins cover its rounding otherwise.
+    const double horizon = collision_time == never ? never : collision_time - now_;
     double best = never;
     EventKind kind = EventKind::none;
     std::uint8_t aux = 0;
     for (int k = 0; k < D; ++k) {
-      const ExitPrediction e = boundary_.cell_exit(grid_, c, k, xi, vi, settings_.acceleration, has_force_, now_);
+      const ExitPrediction e =
+          boundary_.cell_exit(grid_, c, k, xi, vi, settings_.acceleration, has_force_, now_, horizon);
       if (e.delay < best) {
         best = e.delay;
         kind = EventKind::cell_crossing;
@@ -608,7 +614,6 @@ class Simulation {
       aux = w.direction > 0 ? 1 : 0;
     }
     double t = kind == EventKind::none ? never : now_ + best;
-    const double collision_time = candidate_[i].time;
     if (collision_time < t || (collision_time == t && t != never)) {
       t = collision_time;
       kind = EventKind::collision;

@@ -240,3 +240,40 @@ TEST_CASE("no overlap arises in sheared systems across many cell epochs", "[unit
   check_no_overlap_under_shear<3>(0.5, 0.95);
   check_no_overlap_under_shear<2>(1.5, 0.9);
 }
+
+// Simulation::schedule passes the collision candidate's delay as a horizon, and the Lees–Edwards
+// boundary then skips the quadratic exit through its moving x faces when the flight cannot reach
+// them in time. At random states, tilts and horizons the skipped exit must be one that the full
+// computation puts after the horizon, and every other answer must be the full one, bit for bit.
+TEST_CASE("Lees–Edwards exits skipped before the horizon are later than it", "[unit][cells]") {
+  const Vec<3> box(12.04, 12.04, 12.04);
+  LeesEdwardsBoundary<3> b(box, 1.0, 0.0, 0.37 * box[0]);
+  const CellGrid<3> grid(box, b.cell_sides(1.0), 0);
+  b.attach_grid(grid, 1.0);
+  Rng rng(12);
+  std::size_t skipped = 0, kept = 0;
+  for (int sample = 0; sample < 100000; ++sample) {
+    const double t = 7.0 * b.epoch_strain() * rng.uniform();
+    b.start_epoch(t);
+    Vec<3> x, v;
+    for (int k = 0; k < 3; ++k) {
+      x[k] = box[k] * rng.uniform();
+      v[k] = rng.normal();
+    }
+    v[0] += b.streaming_velocity(x)[0];  // lab-frame velocities, as in a sheared run
+    const auto c = b.place(grid, x, t);
+    const ExitPrediction full = b.cell_exit(grid, c, 0, x, v, Vec<3>::Zero(), false, t, never);
+    const double horizon = 0.6 * std::pow(10.0, -3.0 + 4.0 * rng.uniform());  // around the mean free time, ~0.1–0.3
+    const ExitPrediction e = b.cell_exit(grid, c, 0, x, v, Vec<3>::Zero(), false, t, horizon);
+    if (e.delay == never && full.delay != never) {
+      ++skipped;
+      REQUIRE(full.delay > horizon);
+    } else {
+      ++kept;
+      REQUIRE(e.delay == full.delay);
+      REQUIRE(e.direction == full.direction);
+    }
+  }
+  CHECK(skipped > 20000);
+  CHECK(kept > 20000);
+}

@@ -1,8 +1,11 @@
 // Event-time predictors against closed forms and round-off edge cases.
 #include <catch2/catch.hpp>
 
+#include <cmath>
+
 #include "engine/collision_rule.h"
 #include "engine/predict.h"
+#include "engine/random.h"
 
 using namespace grainflow;
 
@@ -49,6 +52,44 @@ TEST_CASE("ballistic and accelerated interval exits", "[unit][predict]") {
   // Slightly outside by round-off and moving out: leaves now, never with a negative time.
   e = interval_exit(1.0 + 1e-15, 1.0, 0.0, 0.0, 1.0);
   CHECK(e.delay == 0.0);
+}
+
+// stays_inside_until lets Simulation::schedule skip exits later than the collision candidate; a
+// wrong "stays inside" would drop an exit that should have been the event. Random flights and
+// near-tangent ones (the turning point within 1e-15 … 1e-6 of a face, where the roots are least
+// accurate), with horizons around the exit time and within 1e-15 … 0.1 of it: whenever it says "inside until h", interval_exit's
+// delay must be later than h. It must also say so often, or the shortcut would be useless.
+TEST_CASE("a flight said to stay inside until the horizon leaves after it", "[unit][predict]") {
+  Rng rng(42);
+  const double lo = 2.0, hi = 3.037;  // an interior cell of side 1.037
+  std::size_t inside = 0, tangent_inside = 0;
+  const std::size_t draws = 200000;
+  for (std::size_t k = 0; k < draws; ++k) {
+    double x = lo + (hi - lo) * rng.uniform(), v = rng.normal(), g = k % 4 == 0 ? 0.0 : 0.5 * rng.normal();
+    const bool tangent = k % 2 == 1;
+    if (tangent) {  // turns back at hi − (hi − x)(1 + η), |η| ≤ 1e-6: v > 0, g = −v²/(2 (hi − x)(1 + η))
+      v = std::abs(v) + 1e-3;
+      const double eta = (rng.uniform() < 0.5 ? -1.0 : 1.0) * std::pow(10.0, -15.0 + 9.0 * rng.uniform());
+      g = -v * v / (2.0 * (hi - x) * (1.0 + eta));
+    }
+    const double exact = interval_exit(x, v, g, lo, hi).delay;
+    const double turn = g != 0.0 ? std::abs(v / g) : (hi - lo) / std::max(std::abs(v), 1e-3);
+    const double scale = exact != never ? exact : turn;
+    // every third horizon within 1e-15 … 0.1 of the exit itself, where a bound without its margins fails
+    const double horizon = k % 3 == 0 && exact != never
+                               ? exact * (1.0 + (rng.uniform() < 0.5 ? -1.0 : 1.0) * std::pow(10.0, -15.0 + 14.0 * rng.uniform()))
+                               : scale * std::pow(10.0, -3.0 + 3.1 * rng.uniform());  // 1e-3 … 1.26 × the exit
+    if (!stays_inside_until(x, v, g, lo, hi, horizon)) continue;
+    ++inside;
+    if (tangent) ++tangent_inside;
+    INFO("x = " << x << ", v = " << v << ", g = " << g << ", horizon = " << horizon << ", exit = " << exact);
+    REQUIRE(exact > horizon);
+  }
+  CHECK(inside > draws / 4);
+  CHECK(tangent_inside > draws / 10);
+  // on a face (or outside by round-off) nothing is certain
+  CHECK_FALSE(stays_inside_until(lo, 0.0, 0.0, lo, hi, 1e-12));
+  CHECK_FALSE(stays_inside_until(hi + 1e-15, -1.0, 0.0, lo, hi, 1e-12));
 }
 
 TEST_CASE("growing contact distance (Lubachevsky-Stillinger)", "[unit][predict]") {
