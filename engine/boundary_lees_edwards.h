@@ -33,9 +33,12 @@ class LeesEdwardsBoundary {
  public:
   using Coords = typename CellGrid<D>::Coords;
 
-  /// The smallest epoch strain s_e the cells are made for: w_x ≥ σ √(1 + (s_e/2)²) = 1.031 σ.
+  /// The smallest epoch strain s_e the cells are made for: w_x ≥ σ √(1 + (s_e/2)²) = 1.077 σ.
   /// Larger cells allow larger epochs (attach_grid): fewer epoch changes, more pairs per scan.
-  static constexpr double minimum_epoch_strain = 0.5;
+  /// 0.8 rather than 0.5 (w_x ≥ 1.031 σ): at N = 10^4 (φ = 0.3) 24 x cells instead of 25 and epochs
+  /// of strain 0.82 instead of 0.55; the epoch changes' N predictions cost more than the 4% more
+  /// pairs per scan (callgrind, shear N = 10^4: −2.8% instructions; bench/RESULTS.md).
+  static constexpr double minimum_epoch_strain = 0.8;
 
   /// `offset_at_start` is δ at `start_time` (0 for a new run; restored on resume).
   LeesEdwardsBoundary(const Vec<D>& box, double shear_rate, double start_time = 0.0, double offset_at_start = 0.0)
@@ -65,10 +68,12 @@ class LeesEdwardsBoundary {
     nx_ = grid.count(0);
     ny_ = grid.count(1);
     width_x_ = grid.width(0);
-    if (grid.count(0) < 4)
+    if (grid.count(0) < 4) {
+      const double side = min_side * std::sqrt(1.0 + 0.25 * minimum_epoch_strain * minimum_epoch_strain);
       throw std::invalid_argument("box edge L_x = " + std::to_string(box_[0]) +
-                                  " σ is too short for Lees–Edwards cells: need ≥ 4 cells of side ≥ 1.031 σ "
-                                  "(L_x ≥ 4.2 σ)");
+                                  " σ is too short for Lees–Edwards cells: need ≥ 4 cells of side ≥ " +
+                                  std::to_string(side) + " σ (L_x ≥ " + std::to_string(4.0 * side) + " σ)");
+    }
     for (int k = 1; k < D; ++k)
       if (grid.count(k) < 3)
         throw std::invalid_argument("box edge " + std::to_string(box_[k]) +
