@@ -10,9 +10,13 @@ namespace grainflow {
 
 /// When the flight x + v s + ½ g s² leaves the axis-aligned cell c through a face normal to
 /// `axis` (forced: g ≠ 0 anywhere; otherwise the ballistic formula, which costs no square root).
+/// Inlined: GCC kept it out of line in the Lees–Edwards exits (y and z faces), where its 2.4 M
+/// calls per quick shear run at N = 10^3 were 1.5% of the instructions (callgrind).
 template <int D>
-ExitPrediction axis_aligned_exit(const CellGrid<D>& grid, const typename CellGrid<D>::Coords& c, int axis,
-                                 const Vec<D>& x, const Vec<D>& v, const Vec<D>& g, bool forced) {
+[[gnu::always_inline]] inline ExitPrediction axis_aligned_exit(const CellGrid<D>& grid,
+                                                               const typename CellGrid<D>::Coords& c, int axis,
+                                                               const Vec<D>& x, const Vec<D>& v, const Vec<D>& g,
+                                                               bool forced) {
   const double lo = grid.lower(axis, c[axis]), hi = grid.upper(axis, c[axis]);
   return forced ? interval_exit(x[axis], v[axis], g[axis], lo, hi) : ballistic_exit(x[axis], v[axis], lo, hi);
 }
