@@ -14,21 +14,37 @@
 
 using namespace grainflow;
 
-TEMPLATE_TEST_CASE("event queue pops in (time, slot) order under random updates", "[unit][queue]", BinaryHeapQueue,
-                   CalendarQueue) {
-  constexpr std::uint32_t slots = 500;
-  TestType queue;
-  queue.reset(slots, 0.01);
-  std::vector<double> when(slots, never);
+namespace {
+
+/// A queue beside its reference: every slot's time and the (time, slot) set the queue must pop in
+/// order. schedule() changes both alike, as Simulation does through update().
+template <class Queue>
+struct ReferencedQueue {
+  Queue queue;
+  std::vector<double> when;
   std::set<std::pair<double, std::uint32_t>> reference;
-  Rng rng(3);
-  double now = 0.0;
-  auto schedule = [&](std::uint32_t s, double t) {
+
+  ReferencedQueue(std::uint32_t slots, double event_spacing_hint) : when(slots, never) {
+    queue.reset(slots, event_spacing_hint);
+  }
+  void schedule(std::uint32_t s, double t) {
     if (when[s] != never) reference.erase({when[s], s});
     when[s] = t;
     if (t != never) reference.insert({t, s});
     queue.update(s, t);
-  };
+  }
+};
+
+}  // namespace
+
+TEMPLATE_TEST_CASE("event queue pops in (time, slot) order under random updates", "[unit][queue]", BinaryHeapQueue,
+                   CalendarQueue) {
+  constexpr std::uint32_t slots = 500;
+  ReferencedQueue<TestType> q(slots, 0.01);
+  auto& [queue, when, reference] = q;
+  Rng rng(3);
+  double now = 0.0;
+  auto schedule = [&](std::uint32_t s, double t) { q.schedule(s, t); };
   // Renames every slot but the last (the Simulation's system slot keeps its place) in the queue
   // and in the reference: from then on the queue must pop the renamed sequence, ties included.
   auto rename = [&] {
@@ -81,19 +97,10 @@ TEMPLATE_TEST_CASE("event queue pops in (time, slot) order under random updates"
 TEMPLATE_TEST_CASE("events beyond the year are removed from the right list and popped in order", "[unit][queue]",
                    BinaryHeapQueue, CalendarQueue) {
   constexpr std::uint32_t slots = 200;
-  TestType queue;
-  queue.reset(slots, 1e-3);  // a year of 512 buckets of 2·10^-3: 1.024 time units
-  std::set<std::pair<double, std::uint32_t>> reference;
+  ReferencedQueue<TestType> q(slots, 1e-3);  // a year of 512 buckets of 2·10^-3: 1.024 time units
+  auto& [queue, when, reference] = q;
   Rng rng(11);
-  auto schedule = [&](std::uint32_t s, double t) {
-    for (auto it = reference.begin(); it != reference.end(); ++it)
-      if (it->second == s) {
-        reference.erase(it);
-        break;
-      }
-    if (t != never) reference.insert({t, s});
-    queue.update(s, t);
-  };
+  auto schedule = [&](std::uint32_t s, double t) { q.schedule(s, t); };
   // three clusters, each far beyond the year of the one before: every slot starts in the overflow
   for (std::uint32_t s = 0; s < slots; ++s) schedule(s, 100.0 * (1 + s % 3) + rng.uniform());
   schedule(slots - 1, never);  // the overflow list's head (filed last)
