@@ -33,7 +33,8 @@ struct AxisAlignedCells {
 
   /// When the flight from x, v (at time t) under g leaves cell c through a face normal to `axis`.
   /// An exit later than `horizon` (a delay) may be reported as never: the caller only needs the
-  /// exits before it. Axis-aligned exits are one division, so these compute every exit.
+  /// exits before it. These compute every exit: a ballistic one is a division; under a body force
+  /// (conduction) the quadratic could use the horizon as Lees–Edwards does, not measured yet.
   ExitPrediction cell_exit(const CellGrid<D>& grid, const Coords& c, int axis, const Vec<D>& x, const Vec<D>& v,
                            const Vec<D>& g, bool forced, double /*t*/, double /*horizon*/) const {
     return axis_aligned_exit<D>(grid, c, axis, x, v, g, forced);

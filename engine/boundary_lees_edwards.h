@@ -69,7 +69,7 @@ class LeesEdwardsBoundary {
     ny_ = grid.count(1);
     width_x_ = grid.width(0);
     if (grid.count(0) < 4) {
-      const double side = min_side * std::sqrt(1.0 + 0.25 * minimum_epoch_strain * minimum_epoch_strain);
+      const double side = cell_sides(min_side)[0];
       throw std::invalid_argument("box edge L_x = " + std::to_string(box_[0]) +
                                   " σ is too short for Lees–Edwards cells: need ≥ 4 cells of side ≥ " +
                                   std::to_string(side) + " σ (L_x ≥ " + std::to_string(4.0 * side) + " σ)");
