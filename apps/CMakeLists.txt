@@ -7,6 +7,7 @@ add_executable(grainflow
   command_render.cpp
   analyze_input.cpp
   analyze_output.cpp
+  output_rule.cpp
   analyze_haff.cpp
   analyze_frames.cpp
   analyze_stress.cpp

@@ -11,8 +11,13 @@
 
 namespace grainflow::cli {
 
-/// Opens `path`; throws RunFileError naming the file and the problem.
+/// Opens `path`; throws RunFileError naming the file and the problem. A run whose status is not
+/// "complete" (running, interrupted, collapsed) is opened with a warning on stderr saying so and
+/// how to resume it (warn_if_incomplete).
 RunFileReader open_run_file(const std::string& path);
+
+/// Prints one warning line on stderr for a run file whose status is not "complete".
+void warn_if_incomplete(const RunFileReader& run, const std::string& path);
 
 /// Runs `body` (which returns an exit code) for a subcommand that reads a run file and writes
 /// outputs: a RunFileError or OutputError is reported as it is, a std::invalid_argument prefixed

@@ -231,8 +231,9 @@ int run_frames(const Parsed& p, const RunFileReader& run) {
         format_value(dense_solid_fraction, 3).c_str(),
         dense_solid_fraction > 0.55 ? ", near close packing: try a larger --cell-side" : "");
   else
-    std::printf("  clusters: first at tau = %s; up to %zu clusters, largest holds %s of the particles\n",
-                format_value(first_cluster_tau).c_str(), max_clusters, format_value(max_largest, 3).c_str());
+    std::printf("  clusters: first at tau = %s; up to %zu cluster%s, the largest holds %s of the particles\n",
+                format_value(first_cluster_tau).c_str(), max_clusters, max_clusters == 1 ? "" : "s",
+                format_value(max_largest, 3).c_str());
   if (std::isnan(first_vortex_tau))
     std::printf("  vortices: none (transverse-mode energy at most %s × noise, threshold %g)\n",
                 format_value(max_transverse, 3).c_str(), p.vortex_threshold);

@@ -12,6 +12,7 @@
 
 #include "apps/analyze_input.h"
 #include "apps/analyze_output.h"
+#include "apps/output_rule.h"
 #include "apps/commands.h"
 #include "apps/render_scalars.h"
 #include "engine/run_file_reader.h"
@@ -85,14 +86,16 @@ std::pair<double, double> parse_range(const std::string& text) {
 int command_render(const std::vector<std::string>& args) {
   std::string run_path, output, color_text = "density", size_text = "1600x1200", gl_text = "osmesa",
                                 camera_text = "iso", range_text;
-  std::size_t frame_index = 0;
+  long long frame_index = -1;
   int dpi = 144;
   bool all = false, vtk = false, no_png = false;
   analysis::DensityFieldOptions field;
   po::options_description opts("grainflow render RUN.h5 [--frame K | --all] [options] -o OUT\n\noptions");
   opts.add_options()("help,h", "show this help")("output,o", po::value<std::string>(&output),
                                                  "PNG path (one frame) or directory (--all); required")(
-      "frame", po::value<std::size_t>(&frame_index), "frame K to render, 0-based (default: the last frame)")(
+      "frame", po::value<long long>(&frame_index),
+      "frame K to render, 0-based; negative counts from the end (-1, the default: the last frame)")(
+      "overwrite", "replace existing output files")(
       "all", po::bool_switch(&all), "render every frame into the directory OUT")(
       "color-by", po::value<std::string>(&color_text)->default_value(color_text), "density | cluster | speed | energy")(
       "size", po::value<std::string>(&size_text)->default_value(size_text), "image size WIDTHxHEIGHT in pixels")(
@@ -191,9 +194,13 @@ int command_render(const std::vector<std::string>& args) {
     if (all) {
       for (std::size_t k = 0; k < run.frame_count(); ++k) frames.push_back(k);
     } else {
-      const std::size_t k = vm.count("frame") ? frame_index : run.frame_count() - 1;
-      if (k >= run.frame_count()) run.frame(k);  // the reader's out-of-range error
-      frames.push_back(k);
+      const long long count = static_cast<long long>(run.frame_count());
+      const long long k = frame_index < 0 ? count + frame_index : frame_index;
+      if (k < 0 || k >= count)
+        throw std::invalid_argument("--frame " + std::to_string(frame_index) + " is out of range: the run holds " +
+                                    std::to_string(count) + " frames (0 … " + std::to_string(count - 1) +
+                                    ", or -1 … -" + std::to_string(count) + " from the end)");
+      frames.push_back(static_cast<std::size_t>(k));
     }
     // Output locations, checked before any rendering.
     if (all) {
@@ -207,12 +214,22 @@ int command_render(const std::vector<std::string>& args) {
       const fs::path out(output);
       if (fs::is_directory(out))
         throw OutputError("-o '" + output + "' is a directory; give a PNG path (or use --all for a directory)");
+      check_output_file(out.string(), {run_path}, true);  // the input first: it says more than the extension
+      if (!no_png && out.extension() != ".png")
+        throw OutputError("-o '" + output + "': render writes PNG images, so the name must end in .png");
       const fs::path parent = out.parent_path().empty() ? fs::path(".") : out.parent_path();
       prepare_output_directory(parent.string());
       png_paths.push_back(out.string());
       const fs::path stem = parent / out.stem();
       vtp_paths.push_back(stem.string() + ".vtp");
       pvd_path = stem.string() + ".pvd";
+    }
+    const bool overwrite = vm.count("overwrite") > 0;
+    if (!no_png)
+      for (const std::string& path : png_paths) check_output_file(path, {run_path}, overwrite);
+    if (vtk) {
+      for (const std::string& path : vtp_paths) check_output_file(path, {run_path}, overwrite, "--vtk");
+      check_output_file(pvd_path, {run_path}, overwrite, "--vtk");
     }
     if (!no_png) {
       try {
@@ -263,7 +280,7 @@ int command_render(const std::vector<std::string>& args) {
         std::ostringstream title;
         title << name << "  frame " << k << "  τ = " << format_value(frame.collisions_per_particle, 4)
               << "  t = " << format_value(frame.time, 4);
-        if (color_by == ColorBy::cluster) title << "  (" << scalars.cluster_count << " clusters)";
+        if (color_by == ColorBy::cluster) title << "  (" << scalars.cluster_count << (scalars.cluster_count == 1 ? " cluster)" : " clusters)");
         scene.title = title.str();
         renderer->render(scene, png_paths[i]);
       }

@@ -27,7 +27,9 @@ int command_reproduce(const std::vector<std::string>& args) {
   opts.add_options()("help,h", "this help")("quality", po::value<std::string>()->default_value("quick"),
                                             "quick (minutes) or paper (converged statistics)")(
       "jobs,j", po::value<int>()->default_value(2), "simulations run at once (one per core)")(
-      "output,o", po::value<std::string>()->default_value("figures"), "output directory")(
+      "output,o", po::value<std::string>(),
+      "output directory (default figures/QUALITY: figures/quick or figures/paper; the committed figures/ is "
+      "written only with -o figures)")(
       "cache", po::value<std::string>(), "run cache directory (default: OUTPUT/runs)")(
       "plan", "print the plan (one JSON object per run) and exit; used by reproduce/Snakefile")(
       "no-run", "make figures from cached runs only (error if one is missing)")(
@@ -87,7 +89,8 @@ int command_reproduce(const std::vector<std::string>& args) {
     std::cout << plan_json(plan);
     return exit_ok;
   }
-  const std::string out = vm["output"].as<std::string>();
+  const std::string out =
+      vm.count("output") ? vm["output"].as<std::string>() : "figures/" + vm["quality"].as<std::string>();
   const std::string cache = vm.count("cache") ? vm["cache"].as<std::string>() : out + "/runs";
   FigureContext ctx;
   ctx.quality = quality;

@@ -7,21 +7,43 @@
 #include <filesystem>
 #include <iostream>
 
+#include "apps/analyze_output.h"
 #include "apps/commands.h"
+#include "apps/output_rule.h"
 #include "engine/checkpoint.h"
 #include "engine/config.h"
 #include "engine/h5_file.h"
 #include "engine/run_driver.h"
+#include "engine/stop_signals.h"
 
 namespace po = boost::program_options;
 
 namespace grainflow::cli {
 
+namespace {
+
+/// The one line a stopped run prints: what was kept and how to go on.
+int report_interrupted(const RunSummary& s) {
+  char text[512];
+  std::snprintf(text, sizeof text,
+                "interrupted by %s at τ = %.2f collisions per particle: '%s' keeps its %llu samples and a checkpoint; "
+                "continue with: grainflow run --resume %s",
+                StopSignals::name(StopSignals::received()), s.collisions_per_particle, s.output.c_str(),
+                static_cast<unsigned long long>(s.samples), s.output.c_str());
+  report_error(text);
+  return exit_interrupted;
+}
+
+}  // namespace
+
 int command_run(const std::vector<std::string>& args) {
-  po::options_description opts("grainflow run CONFIG.ini [options]");
+  po::options_description opts("grainflow run CONFIG.ini [options]   |   grainflow run --defaults [options]");
   opts.add_options()("help,h", "show this help and the configuration keys")(
       "set", po::value<std::vector<std::string>>()->composing(), "override a key: --set section.key=value")(
-      "output,o", po::value<std::string>(), "run file to write (overrides output.file)")(
+      "defaults", "run the default configuration (with --set overrides) instead of a CONFIG file")(
+      "output,o", po::value<std::string>(), "run file to write (overrides output.file); must not exist")(
+      "overwrite", "replace an existing run file (and its checkpoint)")(
+      "strict", "refuse keys that have no effect in the chosen geometry (default: a warning)")(
       "quiet,q", "no progress display")(
       "resume", po::value<std::string>(),
       "continue RUN.h5 from its checkpoint RUN.h5.checkpoint (the configuration is the checkpoint's; "
@@ -46,7 +68,7 @@ int command_run(const std::vector<std::string>& args) {
     return exit_ok;
   }
   if (vm.count("resume")) {
-    if (vm.count("config") || vm.count("set") || vm.count("output")) {
+    if (vm.count("config") || vm.count("set") || vm.count("output") || vm.count("defaults") || vm.count("overwrite")) {
       report_error("run --resume takes no configuration file, --set or -o: the run continues with the "
                    "configuration saved in its checkpoint");
       return exit_bad_input;
@@ -55,7 +77,10 @@ int command_run(const std::vector<std::string>& args) {
     options.resume = vm["resume"].as<std::string>();
     options.progress = !vm.count("quiet");
     try {
+      const StopSignals signals;
+      options.interrupt = StopSignals::flag();
       const RunSummary s = resume_run(options);
+      if (s.interrupted) return report_interrupted(s);
       std::printf("%s: resumed, τ = %.2f collisions per particle, t = %.6g, T = %.6g, %.3g collisions/s (%.1f s)\n",
                   s.output.c_str(), s.collisions_per_particle, s.time, s.final_temperature, s.collisions_per_second,
                   s.wall_seconds);
@@ -78,6 +103,15 @@ int command_run(const std::vector<std::string>& args) {
       return exit_failure;
     }
   }
+  if (!vm.count("config") && !vm.count("defaults")) {
+    report_error("run: missing CONFIG (grainflow run CONFIG.ini [--set key=value ...]); "
+                 "to run the default configuration say so with --defaults");
+    return exit_bad_input;
+  }
+  if (vm.count("config") && vm.count("defaults")) {
+    report_error("run: give either CONFIG or --defaults, not both");
+    return exit_bad_input;
+  }
   const std::string config_path = vm.count("config") ? vm["config"].as<std::string>() : "";
   const auto overrides = vm.count("set") ? vm["set"].as<std::vector<std::string>>() : std::vector<std::string>{};
   RunConfig config;
@@ -87,21 +121,38 @@ int command_run(const std::vector<std::string>& args) {
     report_error(e.what());
     return exit_bad_input;
   }
+  for (const std::string& key : config.ignored_keys) {
+    const std::string text = key + " has no effect in a system.geometry = " + to_string(config.geometry) + " run";
+    if (vm.count("strict")) {
+      report_error("run: " + text + " (--strict)");
+      return exit_bad_input;
+    }
+    report_error("warning: " + text + "; it is ignored");
+  }
   RunOptions options;
   options.output = vm.count("output") ? vm["output"].as<std::string>() : "";
   options.progress = !vm.count("quiet");
   const std::string output = options.output.empty() ? config.file : options.output;
-  const bool existed = std::filesystem::exists(output);
-  {  // fail before preparing the state (seconds at N = 10^5), not after
-    const std::filesystem::path parent = std::filesystem::absolute(output).parent_path();
-    if (!std::filesystem::is_directory(parent) || access(parent.c_str(), W_OK) != 0) {
-      report_error("output.file = '" + output + "': the directory '" + parent.string() +
-                   "' does not exist or is not writable");
-      return exit_bad_input;
+  const std::string output_key = options.output.empty() ? "output.file =" : "-o";
+  try {  // fail before preparing the state (seconds at N = 10^5), not after
+    check_output_file(output, {config_path}, vm.count("overwrite") > 0, output_key);
+    prepare_parent_directory(output);
+    if (std::filesystem::exists(output)) {  // --overwrite: the old run and its checkpoint go now
+      std::filesystem::remove(output);
+      std::filesystem::remove(checkpoint_path(output));
     }
+  } catch (const OutputError& e) {
+    report_error(std::string("run: ") + e.what());
+    return exit_bad_input;
+  } catch (const std::filesystem::filesystem_error& e) {
+    report_error("run: cannot replace '" + output + "': " + e.what());
+    return exit_bad_input;
   }
   try {
+    const StopSignals signals;
+    options.interrupt = StopSignals::flag();
     const RunSummary s = execute_run(config, options);
+    if (s.interrupted) return report_interrupted(s);
     std::printf("%s: τ = %.2f collisions per particle, t = %.6g, T = %.6g, %.3g collisions/s (%.1f s; preparation %.1f s)\n",
                 s.output.c_str(), s.collisions_per_particle, s.time, s.final_temperature, s.collisions_per_second,
                 s.wall_seconds, s.preparation_seconds);
@@ -114,7 +165,7 @@ int command_run(const std::vector<std::string>& args) {
     report_error(e.what());
     return exit_bad_input;
   } catch (const h5::Error& e) {
-    if (!existed) std::filesystem::remove(output);
+    std::filesystem::remove(output);  // this invocation created it (the path was free)
     report_error("output.file = '" + output + "': " + e.what());
     return exit_bad_input;
   } catch (const CheckpointError& e) {

@@ -1,7 +1,8 @@
 #pragma once
 // Subcommands of the grainflow binary. Each takes the arguments after its name and returns the
 // process exit code: 0 success, 1 unexpected failure, 2 bad input (config, arguments, files),
-// 3 the run stopped early (inelastic collapse).
+// 3 the run stopped early (inelastic collapse), 75 interrupted by a stop signal and resumable
+// (sysexits' EX_TEMPFAIL: run the same command with --resume).
 #include <string>
 #include <vector>
 
@@ -11,6 +12,7 @@ inline constexpr int exit_ok = 0;
 inline constexpr int exit_failure = 1;
 inline constexpr int exit_bad_input = 2;
 inline constexpr int exit_stopped_early = 3;
+inline constexpr int exit_interrupted = 75;
 
 int command_run(const std::vector<std::string>& args);
 int command_analyze(const std::vector<std::string>& args);

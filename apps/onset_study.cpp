@@ -10,6 +10,7 @@
 #include <thread>
 
 #include "analysis/statistics.h"
+#include "engine/number_text.h"
 #include "engine/run_driver.h"
 #include "engine/run_file_reader.h"
 
@@ -18,11 +19,7 @@ namespace {
 
 constexpr double pi = 3.14159265358979323846;
 
-std::string number(double v) {
-  char buffer[40];
-  std::snprintf(buffer, sizeof buffer, "%.17g", v);
-  return buffer;
-}
+std::string number(double v) { return shortest_text(v); }
 
 std::string run_file_path(const OnsetOptions& o, std::int64_t particles, std::uint64_t seed) {
   return (std::filesystem::path(o.output_directory) / "runs" /

@@ -9,6 +9,7 @@ add_library(grainflow_engine STATIC
   initial_state.cpp
   progress.cpp
   checkpoint.cpp
+  stop_signals.cpp
   run_driver.cpp
   run_file_reader.cpp
   run_file_writer.cpp

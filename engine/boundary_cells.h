@@ -3,6 +3,9 @@
 // a position belongs to, when a flight leaves its cell and when the cell geometry changes, because
 // Lees–Edwards cells are sheared with the flow (boundary_lees_edwards.h). Every other boundary
 // uses the fixed, axis-aligned cells below; it inherits these members.
+#include <stdexcept>
+#include <string>
+
 #include "engine/cell_grid.h"
 #include "engine/predict.h"
 
@@ -24,6 +27,12 @@ template <int D>
 template <int D>
 struct AxisAlignedCells {
   using Coords = typename CellGrid<D>::Coords;
+
+  /// The boundary's own state for a checkpoint (fixed cells and plain walls have none).
+  std::string saved_state() const { return {}; }
+  void restore_state(const std::string& state) {
+    if (!state.empty()) throw std::invalid_argument("this boundary keeps no state, the checkpoint holds some");
+  }
 
   /// Smallest cell side per axis for particles of contact distance ≤ min_side.
   Vec<D> cell_sides(double min_side) const { return Vec<D>::Constant(min_side); }

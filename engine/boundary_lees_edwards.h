@@ -18,6 +18,7 @@
 // cell walk's image shifts hold (observers and run files see x outside [0, L_x) by up to
 // s_e L_y / 4: frames wrap them).
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
 #include <string>
 
@@ -40,16 +41,15 @@ class LeesEdwardsBoundary {
   /// pairs per scan (callgrind, shear N = 10^4: −2.8% instructions; bench/RESULTS.md).
   static constexpr double minimum_epoch_strain = 0.8;
 
-  /// `offset_at_start` is δ at `start_time` (0 for a new run; restored on resume).
-  LeesEdwardsBoundary(const Vec<D>& box, double shear_rate, double start_time = 0.0, double offset_at_start = 0.0)
-      : box_(box), shear_rate_(shear_rate), start_time_(start_time), start_offset_(offset_at_start) {}
+  /// The offset is δ(t) = γ̇ L_y t mod L_x: the images slide from δ = 0 at t = 0.
+  LeesEdwardsBoundary(const Vec<D>& box, double shear_rate) : box_(box), shear_rate_(shear_rate) {}
 
   const Vec<D>& box() const { return box_; }
   double shear_rate() const { return shear_rate_; }
 
   /// δ(t) ∈ [0, L_x).
   double offset(double t) const {
-    const double d = start_offset_ + shear_rate_ * box_[1] * (t - start_time_);
+    const double d = shear_rate_ * box_[1] * t;
     return d - box_[0] * std::floor(d / box_[0]);
   }
 
@@ -84,12 +84,25 @@ class LeesEdwardsBoundary {
     epoch_length_ = shear_rate_ == 0.0 ? never : epoch_strain_ / std::abs(shear_rate_);
   }
 
-  /// The epoch containing t (Simulation::rebuild, construction). A function of t only, so that a
+  /// The epoch containing t (construction). A function of t only, so that a
   /// run and its resumption from a checkpoint at t use the same cells.
   void start_epoch(double t) {
     epoch_ = shear_rate_ == 0.0 ? 0.0 : std::floor(t / epoch_length_ + 0.5);
   }
   void next_epoch() { epoch_ += 1.0; }
+  /// The current epoch m, for a checkpoint: start_epoch(t) recomputes it from t, which at an
+  /// epoch's end may round to the neighbouring epoch; the saved m does not.
+  std::string saved_state() const {
+    char text[40];
+    std::snprintf(text, sizeof text, "epoch %a", epoch_);
+    return text;
+  }
+  void restore_state(const std::string& state) {
+    double m = 0.0;
+    if (std::sscanf(state.c_str(), "epoch %la", &m) != 1 || !std::isfinite(m))
+      throw std::invalid_argument("the saved Lees–Edwards state '" + state + "' is not 'epoch M'");
+    epoch_ = m;
+  }
   /// When the tilt reaches s_e/2 and the cells must be set back.
   double epoch_end() const { return shear_rate_ == 0.0 ? never : (epoch_ + 0.5) * epoch_length_; }
 
@@ -226,7 +239,6 @@ class LeesEdwardsBoundary {
 
   Vec<D> box_;
   double shear_rate_;
-  double start_time_, start_offset_;
   int nx_ = 0, ny_ = 0;
   double width_x_ = 1.0;
   double epoch_strain_ = minimum_epoch_strain;

@@ -26,6 +26,9 @@ class ThermalWallBoundary : public AxisAlignedCells<D> {
   const Vec<D>& box() const { return box_; }
   Rng& rng() { return rng_; }
   const Rng& rng() const { return rng_; }
+  /// The walls' random stream, for a checkpoint.
+  std::string saved_state() const { return rng_.state(); }
+  void restore_state(const std::string& state) { rng_.restore(state); }
 
   void attach_grid(const CellGrid<D>& grid, double /*min_side*/) {
     for (int k = 1; k < D; ++k)

@@ -1,8 +1,10 @@
 #pragma once
-// Checkpoints for exact resume. A checkpoint is taken at a sample boundary (no observer holds a
-// partial interval then) right after the simulation's rebuild(), so that the running simulation and
-// one constructed from the saved state execute bit-identical event sequences. It lives beside the
-// run file as RUN.h5.checkpoint and is replaced atomically: written to RUN.h5.checkpoint.tmp,
+// Checkpoints for exact resume. A checkpoint holds the complete state of the event loop as it is —
+// every particle at its own clock, each slot's queued event and collision candidate, the cells'
+// list order, the boundary's and every observer's open interval — so that taking one changes
+// nothing in the running simulation, it can be taken between any two events (a signal), and the
+// resumed run continues bit for bit as a run that was never checkpointed. It lives beside the run
+// file as RUN.h5.checkpoint and is replaced atomically: written to RUN.h5.checkpoint.tmp,
 // fsync'ed, renamed over the old one (and the directory fsync'ed), so a kill at any moment leaves
 // either the previous or the new checkpoint, never a partial one.
 #include <cstdint>
@@ -26,19 +28,19 @@ struct CheckpointState {
   int dimension = 3;
   double time = 0.0;           ///< simulation time t at the checkpoint
   SimulationCounters counters;
-  std::vector<double> position;        ///< N × D, every particle advanced to `time`
-  std::vector<double> velocity;        ///< N × D
+  std::vector<double> position;        ///< N × D, each particle at its own clock
+  std::vector<double> velocity;        ///< N × D, at the same clocks
+  std::vector<double> local_time;      ///< N: the particles' clocks (≤ time)
+  std::vector<std::uint32_t> cell;     ///< N: each particle's cell (linear index)
   std::vector<double> last_collision;  ///< N (TC model clocks; −∞ before a particle's first collision)
   std::vector<std::uint32_t> counter;  ///< N (ParticleStore::counter)
   /// N: the label (run-file row) of the particle in each slot; the particle arrays above are in slot
   /// order, which relabel_spatially changes during a run.
   std::vector<std::uint32_t> label;
-  std::string wall_rng;                ///< Rng::state() of the thermal walls (empty: no walls)
-  double shear_start_time = 0.0;       ///< LeesEdwardsBoundary construction arguments (time, offset)
-  double shear_start_offset = 0.0;
-  double shear_offset = 0.0;           ///< δ(time), for information
+  EventTableState events;              ///< queue, candidates, cell lists, collapse window, boundary state
+  std::vector<std::vector<double>> observers;  ///< each observer's saved_state(), in the driver's order
   // the sampling loop
-  std::uint64_t sample_index = 0, snapshot_index = 0, checkpoint_index = 0, rebuild_index = 0, relabel_index = 0;
+  std::uint64_t sample_index = 0, snapshot_index = 0, checkpoint_index = 0, relabel_index = 0;
   std::uint64_t last_sample_elastic_by_tc = 0, last_sample_collisions = 0;
   std::uint64_t samples_written = 0, frames_written = 0;  ///< run-file rows at the checkpoint
 

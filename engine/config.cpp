@@ -1,6 +1,7 @@
 #include "engine/config.h"
 
 #include <boost/program_options.hpp>
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
@@ -33,10 +34,10 @@ const KeySpec key_specs[] = {
     {"run.time", "0", "optional stop time > 0 (0: stop by collisions only)"},
     {"run.checkpoint_interval", "0",
      "collisions per particle between checkpoints RUN.h5.checkpoint, ≥ 0 (0: off; taken at the first sample at or "
-     "after each multiple)"},
-    {"run.checkpoint_wall_seconds", "0",
-     "wall-clock seconds between checkpoints, ≥ 0 (0: off; taken at the next sample after a multiple of 10 "
-     "collisions per particle)"},
+     "after each multiple; a checkpoint never changes the run)"},
+    {"run.checkpoint_wall_seconds", "900",
+     "wall-clock seconds between checkpoints, ≥ 0 (0: off; taken at the first sample after each 15 minutes by "
+     "default; a stop signal always writes one)"},
     {"run.check_event_order", "false", "true | false: assert that events are processed in time order"},
     {"run.relabel_interval", "0",
      "collisions per particle between reorderings of the particles in memory along a space-filling curve, ≥ 0 "
@@ -120,14 +121,70 @@ std::string first_malformed_line(const std::string& text) {
 // %invalid_line% and loop for ever when that text contains the placeholder itself (found by the
 // config fuzzer: fuzz/regressions/config/boost_placeholder_loop), so no message of boost's is
 // ever formatted here: what() is not called.
+/// Levenshtein distance (keys are short: the quadratic table is nothing).
+std::size_t edit_distance(const std::string& a, const std::string& b) {
+  std::vector<std::size_t> row(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    std::size_t diagonal = row[0];
+    row[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t above = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      diagonal = above;
+    }
+  }
+  return row[b.size()];
+}
+
+/// " (did you mean 'system.particles'?)" for the nearest known key, if it is near enough to be
+/// a typo (at most a third of the key's letters differ, or the same name in another section).
+std::string suggestion_for(const std::string& unknown) {
+  const KeySpec* best = nullptr;
+  std::size_t best_distance = std::string::npos;
+  for (const KeySpec& k : key_specs) {
+    const std::size_t d = edit_distance(unknown, k.key);
+    if (d < best_distance) {
+      best_distance = d;
+      best = &k;
+    }
+  }
+  const auto name_of = [](const std::string& key) { return key.substr(key.find('.') + 1); };
+  for (const KeySpec& k : key_specs)  // the right name in the wrong section
+    if (best_distance > 0 && name_of(k.key) == name_of(unknown)) return std::string(" (did you mean '") + k.key + "'?)";
+  if (best == nullptr || best_distance > std::max<std::size_t>(2, unknown.size() / 3)) return "";
+  return std::string(" (did you mean '") + best->key + "'?)";
+}
+
+/// "line N" of the INI text where section.key is set, or "" when not found.
+std::string line_of_key(const std::string& text, const std::string& full_key) {
+  std::istringstream in(text);
+  std::string line, section;
+  for (int number = 1; std::getline(in, line); ++number) {
+    const std::string t = trim(line);
+    if (t.size() > 1 && t.front() == '[' && t.back() == ']') {
+      section = trim(t.substr(1, t.size() - 2));
+      continue;
+    }
+    const auto eq = t.find('=');
+    if (eq == std::string::npos) continue;
+    const std::string key = trim(t.substr(0, eq));
+    if ((section.empty() ? key : section + "." + key) == full_key) return "line " + std::to_string(number);
+  }
+  return "";
+}
+
 void store_ini(const std::string& text, const po::options_description& desc, po::variables_map& vm,
                const std::string& origin) {
   std::istringstream in(text);
   try {
     po::store(po::parse_config_file(in, desc, false), vm);
   } catch (const po::unknown_option& e) {
-    throw ConfigError("unknown key '" + e.get_option_name() + "' in " + origin +
-                      " (see `grainflow run --help` for the list of keys)");
+    const std::string key = e.get_option_name();
+    const std::string line = origin.rfind("--set", 0) == 0 ? "" : line_of_key(text, key);
+    const std::string hint = suggestion_for(key);
+    throw ConfigError("unknown key '" + key + "' in " + origin + (line.empty() ? "" : ", " + line) +
+                      (hint.empty() ? " (see `grainflow run --help` for the list of keys)" : hint));
   } catch (const po::multiple_occurrences& e) {
     throw ConfigError("key '" + e.get_option_name() + "' given twice in " + origin);
   } catch (const po::invalid_syntax&) {
@@ -142,6 +199,14 @@ RunConfig resolve(const po::variables_map& vm) {
   for (const KeySpec& k : key_specs) raw[k.key] = vm.count(k.key) ? trim(vm[k.key].as<std::string>()) : k.default_value;
   RunConfig c;
   c.resolved = raw;
+  // keys of another geometry's section: given, but they change nothing in this run
+  const std::string geometry = raw["system.geometry"];
+  for (const KeySpec& k : key_specs) {
+    const std::string key = k.key;
+    const bool other = (key.rfind("shear.", 0) == 0 && geometry != "shear") ||
+                       (key.rfind("conduction.", 0) == 0 && geometry != "conduction");
+    if (other && vm.count(k.key)) c.ignored_keys.push_back(key);
+  }
   const std::string& g = raw["system.geometry"];
   if (g == "hcs") c.geometry = Geometry::hcs;
   else if (g == "shear") c.geometry = Geometry::shear;

@@ -30,16 +30,14 @@ struct RunConfig {
   // [run]
   double collisions_per_particle = 100.0;  ///< stop at τ = 2 N_coll / N
   double time = 0.0;                       ///< optional stop time (0: unset)
-  /// Collisions per particle between checkpoints (0: off). A checkpoint is taken at the first
-  /// sample at or after each multiple (samples are the only points without open intervals), so
-  /// the effective interval is rounded up to a whole number of output.sample_interval.
+  /// Collisions per particle between checkpoints (0: off), taken at the first sample at or after
+  /// each multiple. A checkpoint reads the state and changes nothing (checkpoint.h).
   double checkpoint_interval = 0.0;
   double relabel_interval = 0.0;  ///< collisions per particle between Simulation::relabel_spatially (0: never)
-  /// Wall-clock seconds between checkpoints (0: off); taken at the first rebuild point after it
-  /// elapses. Rebuild points are the first sample after every 10 collisions per particle; the
-  /// simulation is rebuilt there whether a checkpoint is due or not, so the trajectory does not
-  /// depend on when the wall-clock checkpoints happen to fall.
-  double checkpoint_wall_seconds = 0.0;
+  /// Wall-clock seconds between checkpoints (0: off), taken at the first sample after each
+  /// interval; 15 minutes by default, as GROMACS does, so that a run stopped by a time limit
+  /// without warning (SIGKILL) loses at most that.
+  double checkpoint_wall_seconds = 900.0;
   bool check_event_order = false;          ///< assertion mode: every event time ≥ the previous one
   // [output]
   std::string file = "run.h5";
@@ -58,6 +56,9 @@ struct RunConfig {
 
   /// Every key with its resolved value, in INI form (written to the run file's /parameters).
   std::map<std::string, std::string> resolved;
+  /// Keys that were given but have no effect in this geometry (shear.* outside shear, conduction.*
+  /// outside conduction): `grainflow run` warns, or refuses with --strict.
+  std::vector<std::string> ignored_keys;
   std::string to_ini() const;
 };
 

@@ -60,7 +60,12 @@ Handle open_file_read(const std::string& path) {
   QuietErrors quiet;
   if (H5Fis_hdf5(path.c_str()) <= 0)
     throw Error("'" + path + "' is not a readable HDF5 file (missing, empty, truncated or another format)");
-  return Handle(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose, "open '" + path + "' (truncated or damaged, or locked by a program still writing it)");
+  // A reader takes no lock, so that a run can be read while its process writes it (the writer
+  // flushes after every sample; `analyze` then sees the samples so far). HDF5's lock would refuse it.
+  Handle access(H5Pcreate(H5P_FILE_ACCESS), H5Pclose, "create file access list");
+  if (H5Pset_file_locking(access.id(), false, true) < 0) throw Error("cannot switch off file locking");
+  return Handle(H5Fopen(path.c_str(), H5F_ACC_RDONLY, access.id()), H5Fclose,
+                "open '" + path + "' (truncated or damaged, or caught in the middle of a write: try again)");
 }
 
 Handle open_file_write(const std::string& path) {

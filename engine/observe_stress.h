@@ -22,7 +22,7 @@ class PressureTensorObserver : public Observer<D> {
   bool wants_walls() const override { return true; }
 
   void on_start(const SystemView<D>& s) override {
-    flushed_.assign(s.particles.size(), s.time);
+    flushed_.assign(s.size(), s.time);
     mass_ = s.mass;
     start_ = s.time;
     kinetic_.setZero();
@@ -51,8 +51,7 @@ class PressureTensorObserver : public Observer<D> {
 
   /// Closes the interval at s.time (every particle advanced to it) and starts the next one.
   Interval close_interval(const SystemView<D>& s, double volume) {
-    for (std::size_t i = 0; i < s.particles.size(); ++i)
-      flush(i, s.time, s.particles.position(i), s.particles.velocity(i));
+    for (std::size_t i = 0; i < s.size(); ++i) flush(i, s.time, s.position(i), s.velocity(i));
     Interval out;
     out.duration = s.time - start_;
     const double norm = out.duration > 0.0 ? 1.0 / (volume * out.duration) : 0.0;
@@ -62,6 +61,32 @@ class PressureTensorObserver : public Observer<D> {
     out.collisions = collisions_;
     on_start(s);
     return out;
+  }
+
+  std::vector<double> saved_state() const override {
+    std::vector<double> out(flushed_);
+    out.push_back(start_);
+    for (int a = 0; a < D; ++a)
+      for (int b = 0; b < D; ++b) {
+        out.push_back(kinetic_(a, b));
+        out.push_back(virial_(a, b));
+      }
+    out.push_back(dissipated_);
+    out.push_back(static_cast<double>(collisions_));  // exact below 2^53
+    return out;
+  }
+  void restore_state(const std::vector<double>& state) override {
+    SavedStateReader in(state);
+    in.fill(flushed_);
+    start_ = in.next();
+    for (int a = 0; a < D; ++a)
+      for (int b = 0; b < D; ++b) {
+        kinetic_(a, b) = in.next();
+        virial_(a, b) = in.next();
+      }
+    dissipated_ = in.next();
+    collisions_ = static_cast<std::uint64_t>(in.next());
+    in.finish();
   }
 
  private:

@@ -17,6 +17,7 @@
 // hold strip by strip up to the change of stored energy and momentum over the interval, which
 // vanishes in the steady state. At the walls, q is the energy the wall puts into the gas.
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <vector>
 
@@ -42,7 +43,7 @@ class StripProfileObserver : public Observer<D> {
   double origin() const { return lo_; }  ///< x of plane 0
 
   void on_start(const SystemView<D>& s) override {
-    flushed_.assign(s.particles.size(), s.time);
+    flushed_.assign(s.size(), s.time);
     mass_ = s.mass;
     start_ = s.time;
     reset_sums();
@@ -85,8 +86,7 @@ class StripProfileObserver : public Observer<D> {
   };
 
   Interval close_interval(const SystemView<D>& s) {
-    for (std::size_t i = 0; i < s.particles.size(); ++i)
-      flush(i, s.time, s.particles.position(i), s.particles.velocity(i));
+    for (std::size_t i = 0; i < s.size(); ++i) flush(i, s.time, s.position(i), s.velocity(i));
     Interval out;
     out.duration = s.time - start_;
     const double dt = out.duration > 0.0 ? out.duration : 1.0;
@@ -114,6 +114,18 @@ class StripProfileObserver : public Observer<D> {
     out.pressure_xx_collisional = per_area(pressure_collisional_);
     on_start(s);
     return out;
+  }
+
+  std::vector<double> saved_state() const override {
+    std::vector<double> out{start_};
+    for (const std::vector<double>* v : sums()) out.insert(out.end(), v->begin(), v->end());
+    return out;
+  }
+  void restore_state(const std::vector<double>& state) override {
+    SavedStateReader in(state);
+    start_ = in.next();
+    for (std::vector<double>* v : sums()) in.fill(*v);
+    in.finish();
   }
 
  private:
@@ -207,6 +219,16 @@ class StripProfileObserver : public Observer<D> {
     const double candidates[2] = {q != 0.0 ? d / q : -1.0, 2.0 * q / g};
     for (double s : candidates)
       if (s > 0.0 && s < duration) crossing_times_.push_back(s);
+  }
+
+  /// Every per-particle and per-strip sum of the open interval, in one order for saving and restoring.
+  std::array<std::vector<double>*, 10> sums() {
+    return {&flushed_, &occupancy_, &speed2_, &dissipation_, &collisions_, &work_, &heat_kinetic_,
+            &heat_collisional_, &pressure_kinetic_, &pressure_collisional_};
+  }
+  std::array<const std::vector<double>*, 10> sums() const {
+    return {&flushed_, &occupancy_, &speed2_, &dissipation_, &collisions_, &work_, &heat_kinetic_,
+            &heat_collisional_, &pressure_kinetic_, &pressure_collisional_};
   }
 
   void reset_sums() {

@@ -21,10 +21,10 @@ struct ThermoSample {
 template <int D>
 ThermoSample<D> measure_thermo(const SystemView<D>& s, const Kinematics<D>& kin) {
   ThermoSample<D> out;
-  const std::size_t n = s.particles.size();
+  const std::size_t n = s.size();
   double c2 = 0.0, c4 = 0.0;
   for (std::size_t i = 0; i < n; ++i) {
-    const Vec<D> c = kin.peculiar(s.particles.position(i), s.particles.velocity(i));
+    const Vec<D> c = kin.peculiar(s.position(i), s.velocity(i));
     const double q = c.squaredNorm();
     c2 += q;
     c4 += q * q;

@@ -33,6 +33,17 @@ class WallFluxObserver : public Observer<D> {
     return out;
   }
 
+  std::vector<double> saved_state() const override {
+    return {energy_[0], energy_[1], static_cast<double>(hits_[0]), static_cast<double>(hits_[1]), start_};
+  }
+  void restore_state(const std::vector<double>& state) override {
+    SavedStateReader in(state);
+    for (double& e : energy_) e = in.next();
+    for (std::uint64_t& h : hits_) h = static_cast<std::uint64_t>(in.next());
+    start_ = in.next();
+    in.finish();
+  }
+
  private:
   std::array<double, 2> energy_{0.0, 0.0};
   std::array<std::uint64_t, 2> hits_{0, 0};

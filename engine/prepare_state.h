@@ -55,6 +55,7 @@ ParticleStore<D> prepare_particles(std::size_t n, const Vec<D>& box, double diam
     Simulation<D, Boundary> sim(make_boundary(), std::move(p), s, t);
     sim.set_time_trigger(stage_end);
     sim.run([](auto&) { return false; });
+    sim.synchronize();  // the state at the stage's end, every particle at one clock
     report.collisions += sim.collisions();
     p = sim.particles();
     t = stage_end;
@@ -68,6 +69,7 @@ ParticleStore<D> prepare_particles(std::size_t n, const Vec<D>& box, double diam
     Simulation<D, Boundary> sim(make_boundary(), std::move(p), s, t);
     sim.set_collision_trigger(static_cast<std::uint64_t>(relaxation_collisions_per_particle * n / 2));
     sim.run([](auto&) { return false; });
+    sim.synchronize();  // the state at the stage's end, every particle at one clock
     report.collisions += sim.collisions();
     p = sim.particles();
     set_temperature<D>(p, temperature, 1.0, no_flow);

@@ -32,7 +32,7 @@ void Progress::update(double done, const std::string& detail) {
     if (std::chrono::duration<double>(now - last_print_).count() < 0.2 && fraction < 1.0) return;
     last_print_ = now;
     const int width = 30, filled = static_cast<int>(fraction * width);
-    std::fprintf(stderr, "\r%s [%s%s] %5.1f%%  %s  ETA %s   ", label_.c_str(), std::string(filled, '#').c_str(),
+    std::fprintf(stderr, "\r\033[K%s [%s%s] %5.1f%%  %s  ETA %s", label_.c_str(), std::string(filled, '#').c_str(),
                  std::string(width - filled, '.').c_str(), 100 * fraction, detail.c_str(), format_seconds(eta).c_str());
   } else {
     const int decile = static_cast<int>(fraction * 10);
@@ -47,7 +47,7 @@ void Progress::update(double done, const std::string& detail) {
 void Progress::finish(const std::string& detail) {
   if (!enabled_) return;
   const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
-  std::fprintf(stderr, "%s%s done in %s  %s\n", terminal_ ? "\r" : "", label_.c_str(), format_seconds(elapsed).c_str(),
+  std::fprintf(stderr, "%s%s done in %s  %s\n", terminal_ ? "\r\033[K" : "", label_.c_str(), format_seconds(elapsed).c_str(),
                detail.c_str());
   std::fflush(stderr);
 }

@@ -16,6 +16,7 @@
 #include "engine/boundary_thermal_walls.h"
 #include "engine/checkpoint.h"
 #include "engine/engine_revision.h"
+#include "engine/number_text.h"
 #include "engine/observe_strips.h"
 #include "engine/observe_stress.h"
 #include "engine/observe_thermo.h"
@@ -25,6 +26,7 @@
 #include "engine/run_file_reader.h"
 #include "engine/run_file_schema.h"
 #include "engine/run_file_writer.h"
+#include "engine/stop_signals.h"
 
 namespace grainflow {
 namespace {
@@ -33,12 +35,7 @@ using Clock = std::chrono::steady_clock;
 
 double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
-std::string format_number(double v) {
-  std::ostringstream out;
-  out.precision(17);
-  out << v;
-  return out.str();
-}
+std::string format_number(double v) { return shortest_text(v); }
 
 /// Box edges for N particles at packing fraction φ: cubic (square) for hcs and shear; for
 /// conduction L_x = aspect × L_y with the other edges equal to L_y.
@@ -62,32 +59,28 @@ Frame make_frame(const SystemView<D>& s, const std::vector<std::uint32_t>& label
   f.geometry = geometry;
   for (int k = 0; k < D; ++k) f.box[static_cast<std::size_t>(k)] = s.box[k];
   f.time = s.time;
-  f.collisions_per_particle = 2.0 * static_cast<double>(s.collisions) / static_cast<double>(s.particles.size());
+  f.collisions_per_particle = 2.0 * static_cast<double>(s.collisions) / static_cast<double>(s.size());
   f.shear_rate = shear_rate;
   f.shear_offset = offset;
-  const std::size_t n = s.particles.size();
+  const std::size_t n = s.size();
   f.positions.resize(n * D);
   f.velocities.resize(n * D);
   for (std::size_t i = 0; i < n; ++i) {
     const std::size_t row = labels[i];
+    const Vec<D> position = s.position(i), velocity = s.velocity(i);
     for (int k = 0; k < D; ++k) {
       // into [0, L_k): Lees–Edwards keeps the images of its sheared cells, up to L_y/4 outside
-      const double x = s.particles.position(i)[k], wrapped = x - s.box[k] * std::floor(x / s.box[k]);
+      const double x = position[k], wrapped = x - s.box[k] * std::floor(x / s.box[k]);
       f.positions[row * D + static_cast<std::size_t>(k)] = wrapped < s.box[k] ? wrapped : 0.0;
-      f.velocities[row * D + static_cast<std::size_t>(k)] = s.particles.velocity(i)[k];
+      f.velocities[row * D + static_cast<std::size_t>(k)] = velocity[k];
     }
   }
   return f;
 }
 
 template <class B>
-constexpr bool is_lees_edwards = std::is_same_v<B, LeesEdwardsBoundary<2>> || std::is_same_v<B, LeesEdwardsBoundary<3>>;
-template <class B>
-constexpr bool is_thermal_walls = std::is_same_v<B, ThermalWallBoundary<2>> || std::is_same_v<B, ThermalWallBoundary<3>>;
-
-template <class B>
 double offset_of(const B& b, double t) {
-  if constexpr (is_lees_edwards<B>)
+  if constexpr (std::is_same_v<B, LeesEdwardsBoundary<2>> || std::is_same_v<B, LeesEdwardsBoundary<3>>)
     return b.offset(t);
   else
     return 0.0;
@@ -102,7 +95,7 @@ std::string new_run_id() {
   return text;
 }
 
-/// Particles of a checkpoint, as the Simulation constructor takes them (clocks and cells are set there).
+/// The particle records of a checkpoint, each at its own clock and in its cell.
 template <int D>
 ParticleStore<D> particles_of(const CheckpointState& cp) {
   ParticleStore<D> p;
@@ -113,10 +106,25 @@ ParticleStore<D> particles_of(const CheckpointState& cp) {
       p.position(i)[k] = cp.position[i * D + static_cast<std::size_t>(k)];
       p.velocity(i)[k] = cp.velocity[i * D + static_cast<std::size_t>(k)];
     }
+    p.local_time(i) = cp.local_time[i];
+    p.cell(i) = static_cast<std::int32_t>(cp.cell[i]);
     p.counter(i) = cp.counter[i];
     p.last_collision[i] = cp.last_collision[i];
   }
   return p;
+}
+
+/// A fresh simulation, or the one a checkpoint was taken from, continued exactly.
+template <int D, class Boundary>
+Simulation<D, Boundary> make_simulation(Boundary boundary, ParticleStore<D> particles,
+                                        const SimulationSettings<D>& settings, const CheckpointState* resume) {
+  if (!resume) return Simulation<D, Boundary>(std::move(boundary), std::move(particles), settings);
+  try {
+    return Simulation<D, Boundary>(std::move(boundary), std::move(particles), settings, resume->time,
+                                   resume->counters, resume->label, resume->events);
+  } catch (const std::invalid_argument& e) {
+    throw CheckpointError(std::string("the checkpoint cannot be continued: ") + e.what());
+  }
 }
 
 /// The common sampling loop for every geometry.
@@ -129,11 +137,8 @@ RunSummary run_system(const RunConfig& cfg, const RunOptions& opt, Boundary boun
   settings.rule.tc_time = cfg.tc_time;
   settings.acceleration = kin.acceleration;
   settings.check_event_order = cfg.check_event_order;
-  Simulation<D, Boundary> sim(std::move(boundary), std::move(particles), settings, resume ? resume->time : 0.0);
-  if (resume) {
-    sim.restore_counters(resume->counters);
-    sim.restore_labels(resume->label);
-  }
+  Simulation<D, Boundary> sim = make_simulation<D>(std::move(boundary), std::move(particles), settings, resume);
+  sim.set_interrupt_flag(opt.interrupt);
 
   const std::size_t n = static_cast<std::size_t>(cfg.particles);
   const Vec<D> box = sim.boundary().box();
@@ -150,12 +155,25 @@ RunSummary run_system(const RunConfig& cfg, const RunOptions& opt, Boundary boun
   const int strip_count = std::max(1, static_cast<int>(std::lround(centre_range / (0.5 * cfg.strip_width))));
   StripProfileObserver<D> strips(box, 0.5 * settings.diameter, box[0] - 0.5 * settings.diameter, strip_count,
                                  kin.acceleration[0] * settings.rule.mass);
+  std::vector<Observer<D>*> observers{&stress};  // in the order their states are checkpointed
   if (has_walls) {
     sim.add_observer(walls);
     sim.add_observer(strips);
+    observers.push_back(&walls);
+    observers.push_back(&strips);
     extra["strips.count"] = std::to_string(strip_count);
     extra["strips.width"] = format_number(strips.width());
     extra["strips.origin"] = format_number(strips.origin());
+  }
+  if (resume) {  // the intervals that were open at the checkpoint
+    if (resume->observers.size() != observers.size())
+      throw CheckpointError("the checkpoint holds " + std::to_string(resume->observers.size()) +
+                            " observer states, this run has " + std::to_string(observers.size()) + " observers");
+    try {
+      for (std::size_t k = 0; k < observers.size(); ++k) observers[k]->restore_state(resume->observers[k]);
+    } catch (const std::invalid_argument& e) {
+      throw CheckpointError(std::string("the checkpoint's observer state cannot be continued: ") + e.what());
+    }
   }
 
   RunSummary summary;
@@ -201,13 +219,12 @@ RunSummary run_system(const RunConfig& cfg, const RunOptions& opt, Boundary boun
 
   const auto target_collisions = static_cast<std::uint64_t>(std::llround(cfg.collisions_per_particle * n / 2.0));
   auto collisions_at = [&](double tau) { return static_cast<std::uint64_t>(std::llround(tau * n / 2.0)); };
-  std::uint64_t sample_index = 0, snapshot_index = 0, checkpoint_index = 1, rebuild_index = 1, relabel_index = 1;
+  std::uint64_t sample_index = 0, snapshot_index = 0, checkpoint_index = 1, relabel_index = 1;
   std::uint64_t last_tc = 0, last_coll = 0;
   std::uint64_t samples_written = 0, frames_written = 0;
   if (resume) {
     snapshot_index = resume->snapshot_index;
     checkpoint_index = resume->checkpoint_index;
-    rebuild_index = resume->rebuild_index;
     relabel_index = resume->relabel_index;
     last_tc = resume->last_sample_elastic_by_tc;
     last_coll = resume->last_sample_collisions;
@@ -216,6 +233,7 @@ RunSummary run_system(const RunConfig& cfg, const RunOptions& opt, Boundary boun
   }
 
   auto sample = [&](const SystemView<D>& s, bool force_snapshot) {
+    const WriteSection writing;  // a second stop signal waits for the rows to be flushed
     const ThermoSample<D> th = measure_thermo<D>(s, kin);
     const auto interval = stress.close_interval(s, volume);
     std::map<std::string, std::vector<double>> row;
@@ -266,10 +284,11 @@ RunSummary run_system(const RunConfig& cfg, const RunOptions& opt, Boundary boun
   };
 
   auto last_checkpoint = Clock::now();
-  // The full state at a sample boundary (every observer has just closed its interval), after
-  // rebuild(): a Simulation constructed from it runs the same events as this one from here on.
-  auto take_checkpoint = [&](auto& s) {
-    s.rebuild();
+  // The full state as it is, between two events: the records at their own clocks, the event table,
+  // the open intervals of the observers. Taking it changes nothing; a Simulation built from it pops
+  // the same events as this one from here on.
+  auto take_checkpoint = [&](const auto& s) {
+    const WriteSection writing;
     CheckpointState cp;
     cp.run_id = run_id;
     cp.config_ini = cfg.to_ini();
@@ -279,21 +298,24 @@ RunSummary run_system(const RunConfig& cfg, const RunOptions& opt, Boundary boun
     const ParticleStore<D>& p = s.particles();
     cp.position.resize(n * D);
     cp.velocity.resize(n * D);
+    cp.local_time.resize(n);
+    cp.cell.resize(n);
     cp.counter.resize(n);
     for (std::size_t i = 0; i < n; ++i) {
       for (int k = 0; k < D; ++k) {
         cp.position[i * D + static_cast<std::size_t>(k)] = p.position(i)[k];
         cp.velocity[i * D + static_cast<std::size_t>(k)] = p.velocity(i)[k];
       }
+      cp.local_time[i] = p.local_time(i);
+      cp.cell[i] = static_cast<std::uint32_t>(p.cell(i));
       cp.counter[i] = p.counter(i);
     }
     cp.last_collision = p.last_collision;
-    if constexpr (is_thermal_walls<Boundary>) cp.wall_rng = s.boundary().rng().state();
-    if constexpr (is_lees_edwards<Boundary>) cp.shear_offset = s.boundary().offset(s.time());
+    cp.events = s.event_state();
+    for (const Observer<D>* o : observers) cp.observers.push_back(o->saved_state());
     cp.sample_index = sample_index;
     cp.snapshot_index = snapshot_index;
     cp.checkpoint_index = checkpoint_index;
-    cp.rebuild_index = rebuild_index;
     cp.relabel_index = relabel_index;
     cp.label = s.labels();
     cp.last_sample_elastic_by_tc = last_tc;
@@ -305,9 +327,6 @@ RunSummary run_system(const RunConfig& cfg, const RunOptions& opt, Boundary boun
     last_checkpoint = Clock::now();
   };
   const bool checkpoints_by_wall = cfg.checkpoint_wall_seconds > 0.0;
-  // A rebuild costs about one prediction per particle; every 10 collisions per particle keeps it
-  // to a few per cent of the event loop (measured: rebuilding at every sample of Δτ = 1 costs 60%).
-  constexpr double wall_rebuild_interval = 10.0;
   // With run.relabel_interval > 0 the slots are reordered along a Morton curve at the first sample
   // after every multiple (Simulation::relabel_spatially; observers have just closed their intervals
   // there). It changes no collision and costs O(N) moves, no predictions. Off by default: with the
@@ -321,8 +340,9 @@ RunSummary run_system(const RunConfig& cfg, const RunOptions& opt, Boundary boun
   if (cfg.time > 0.0) sim.set_time_trigger(cfg.time);
   sample_index = resume ? resume->sample_index : 1;
   sim.set_collision_trigger(std::min(target_collisions, collisions_at(sample_index * cfg.sample_interval)));
+  RunStop stop = RunStop::hook;
   try {
-    sim.run([&](auto& s) {
+    stop = sim.run([&](auto& s) {
       const bool done = s.collisions() >= target_collisions || (cfg.time > 0.0 && s.time() >= cfg.time);
       const double tau = sample(s.view(), done);
       char detail[96];
@@ -334,27 +354,27 @@ RunSummary run_system(const RunConfig& cfg, const RunOptions& opt, Boundary boun
                                      s.collisions() >= collisions_at(checkpoint_index * cfg.checkpoint_interval);
       if (due_by_collisions)
         while (collisions_at(checkpoint_index * cfg.checkpoint_interval) <= s.collisions()) ++checkpoint_index;
-      // Wall-clock checkpoints fall only on fixed rebuild points (the first sample after every
-      // wall_rebuild_interval collisions per particle), where the simulation is rebuilt whether or
-      // not a checkpoint is due: the trajectory does not depend on the clock.
-      bool rebuild_point = false;
-      if (checkpoints_by_wall && s.collisions() >= collisions_at(rebuild_index * wall_rebuild_interval)) {
-        rebuild_point = true;
-        while (collisions_at(rebuild_index * wall_rebuild_interval) <= s.collisions()) ++rebuild_index;
-      }
       if (cfg.relabel_interval > 0.0 && s.collisions() >= collisions_at(relabel_index * cfg.relabel_interval)) {
         while (collisions_at(relabel_index * cfg.relabel_interval) <= s.collisions()) ++relabel_index;
         s.relabel_spatially();
       }
-      if (due_by_collisions || (rebuild_point && seconds_since(last_checkpoint) >= cfg.checkpoint_wall_seconds))
+      // neither changes the trajectory, so they may fall wherever the output keys and the clock put them
+      if (due_by_collisions || (checkpoints_by_wall && seconds_since(last_checkpoint) >= cfg.checkpoint_wall_seconds))
         take_checkpoint(s);
-      else if (rebuild_point)
-        s.rebuild();
       s.set_collision_trigger(std::min(target_collisions, collisions_at(sample_index * cfg.sample_interval)));
       return true;
     });
-    summary.message = sim.collisions() >= target_collisions ? "reached run.collisions_per_particle" : "reached run.time";
-    writer.write_parameter("status", "complete");
+    if (stop == RunStop::interrupted) {
+      // between two events: the checkpoint holds the open intervals, the run file its rows so far
+      take_checkpoint(sim);
+      summary.interrupted = true;
+      summary.message = "interrupted";
+      writer.write_parameter("status", "interrupted");
+    } else {
+      summary.message =
+          sim.collisions() >= target_collisions ? "reached run.collisions_per_particle" : "reached run.time";
+      writer.write_parameter("status", "complete");
+    }
   } catch (const InelasticCollapse& e) {
     sim.synchronize();
     sample(sim.view(), true);
@@ -362,15 +382,22 @@ RunSummary run_system(const RunConfig& cfg, const RunOptions& opt, Boundary boun
     summary.message = e.what();
     writer.write_parameter("status", std::string("collapsed: ") + e.what());
   }
-  writer.flush();
-  // The run file is final: a checkpoint could only resume into rows that no longer exist.
-  std::filesystem::remove(checkpoint_file);
-  std::filesystem::remove(checkpoint_file + ".tmp");  // left by a process killed while writing one
+  {
+    const WriteSection writing;
+    writer.flush();
+  }
+  if (!summary.interrupted) {
+    // The run file is final: a checkpoint could only resume into rows that no longer exist.
+    std::filesystem::remove(checkpoint_file);
+    std::filesystem::remove(checkpoint_file + ".tmp");  // left by a process killed while writing one
+  }
   summary.wall_seconds = seconds_since(t0);
   summary.collisions_per_particle = 2.0 * static_cast<double>(sim.collisions()) / static_cast<double>(n);
   summary.time = sim.time();
-  summary.collisions_per_second =
-      summary.wall_seconds > 0 ? static_cast<double>(sim.collisions()) / summary.wall_seconds : 0.0;
+  summary.samples = samples_written;
+  // the rate of this process: a resumed run counts only the collisions it ran itself
+  const std::uint64_t ran = sim.collisions() - (resume ? resume->counters.collisions : 0);
+  summary.collisions_per_second = summary.wall_seconds > 0 ? static_cast<double>(ran) / summary.wall_seconds : 0.0;
   char detail[128];
   std::snprintf(detail, sizeof detail, "τ=%.1f, %.3g collisions/s, output %s", summary.collisions_per_particle,
                 summary.collisions_per_second, summary.output.c_str());
@@ -409,17 +436,15 @@ RunSummary run_dimension(const RunConfig& cfg, const RunOptions& opt, const Chec
           Kinematics<D> kin;
           kin.shear_rate = cfg.shear_rate;
           kin.shear_centre = 0.5 * box[1];
-          return run_system<D>(
-              cfg, opt, LeesEdwardsBoundary<D>(box, cfg.shear_rate, resume->shear_start_time, resume->shear_start_offset),
-              particles_of<D>(*resume), kin, FrameGeometry::lees_edwards, extra, 0.0, resume);
+          return run_system<D>(cfg, opt, LeesEdwardsBoundary<D>(box, cfg.shear_rate), particles_of<D>(*resume), kin,
+                               FrameGeometry::lees_edwards, extra, 0.0, resume);
         }
         case Geometry::conduction: {
           Kinematics<D> kin;
           kin.acceleration[0] = cfg.external_force;
-          Rng wall_rng;
-          wall_rng.restore(resume->wall_rng);
+          // the walls' random stream is the checkpoint's (EventTableState::boundary_state)
           return run_system<D>(
-              cfg, opt, ThermalWallBoundary<D>(box, 1.0, cfg.cold_temperature, cfg.hot_temperature, 1.0, wall_rng),
+              cfg, opt, ThermalWallBoundary<D>(box, 1.0, cfg.cold_temperature, cfg.hot_temperature, 1.0, Rng()),
               particles_of<D>(*resume), kin, FrameGeometry::walls_x, extra, 0.0, resume);
         }
       }

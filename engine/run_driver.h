@@ -2,6 +2,8 @@
 // `grainflow run`: builds the system a configuration describes, runs it with its observers, writes
 // the run file, and reports progress. This is the only place that maps configuration keys onto
 // engine objects.
+#include <csignal>
+#include <cstdint>
 #include <string>
 
 #include "engine/config.h"
@@ -12,6 +14,9 @@ struct RunOptions {
   std::string output;     ///< run-file path (overrides output.file when non-empty)
   bool progress = true;   ///< progress display on stderr
   std::string resume;     ///< resume_run: the run file RUN.h5 whose RUN.h5.checkpoint to continue from
+  /// When non-null and set (StopSignals::flag()), the run stops between two events, writes a
+  /// checkpoint and the status "interrupted", and returns with RunSummary::interrupted.
+  const volatile std::sig_atomic_t* interrupt = nullptr;
 };
 
 struct RunSummary {
@@ -20,9 +25,11 @@ struct RunSummary {
   double time = 0.0;                     ///< simulation time reached
   double wall_seconds = 0.0;             ///< event loop only (preparation excluded)
   double preparation_seconds = 0.0;
-  double collisions_per_second = 0.0;
+  double collisions_per_second = 0.0;    ///< collisions run by this process per wall_seconds
   double final_temperature = 0.0;
   bool collapsed = false;                ///< stopped by the inelastic-collapse guard
+  bool interrupted = false;              ///< stopped by RunOptions::interrupt; resumable from its checkpoint
+  std::uint64_t samples = 0;             ///< rows of observables in the run file
   int checkpoints = 0;                   ///< checkpoints written by this process
   std::string message;                   ///< why it stopped
 };

@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <csignal>
 #include <cstdio>
 #include <cstdint>
 #include <stdexcept>
@@ -67,6 +68,29 @@ struct SimulationCounters {
   double energy_dissipated = 0.0;
 };
 
+/// The event loop's state beyond the particle records, the counters and the labels: each slot's
+/// collision candidate and queued event, the order of the cells' lists, the collapse guard's window
+/// and the boundary's own state. A Simulation built from it (the restoring constructor) pops the
+/// same events as the one it was taken from, bit for bit, with no prediction made anew: a
+/// checkpoint changes nothing in the run it is taken from (Simulation::event_state).
+struct EventTableState {
+  std::vector<double> candidate_time;                 ///< N (never: no candidate)
+  std::vector<std::uint32_t> candidate_partner;       ///< N
+  std::vector<std::uint32_t> candidate_partner_counter;  ///< N: the partner's counter at the prediction
+  std::vector<std::uint8_t> event_kind;               ///< N: EventKind of the queued event
+  std::vector<std::uint8_t> event_detail;             ///< N: crossing 2·axis + (direction > 0); wall: direction > 0
+  std::vector<double> queue_time;                     ///< N + 1: each slot's queued time, the system slot last
+  /// Every cell's particles in list order, cells in linear order: the lists' order decides which of
+  /// two exactly simultaneous candidates a scan keeps.
+  std::vector<std::uint32_t> cell_order;
+  double collapse_window_time = 0.0;
+  std::uint64_t collapse_window_collisions = 0, collapse_window_events = 0;
+  std::string boundary_state;  ///< the boundary's saved_state()
+};
+
+/// Why Simulation::run returned.
+enum class RunStop { hook, interrupted };
+
 template <int D, class Boundary, class Queue = CalendarQueue>
 class Simulation {
  public:
@@ -94,13 +118,97 @@ class Simulation {
     collapse_window_ = std::max<std::uint64_t>(10000, 20 * n);
   }
 
-  /// Subscribes o and starts it on the current (synchronised) state.
+  /// Continues the simulation `events`, `counters` and `labels` were taken from (event_state(),
+  /// counters(), labels() at time `time`): `particles` are its records as they were, each at its
+  /// own clock and in its cell. Nothing is placed or predicted. Throws std::invalid_argument when
+  /// the state does not fit together (a damaged checkpoint).
+  Simulation(Boundary boundary, ParticleStore<D> particles, SimulationSettings<D> settings, double time,
+             const SimulationCounters& counters, const std::vector<std::uint32_t>& labels,
+             const EventTableState& events)
+      : boundary_(std::move(boundary)), p_(std::move(particles)), settings_(settings), now_(time),
+        start_time_(time), window_start_time_(events.collapse_window_time) {
+    const std::size_t n = p_.size();
+    if (n < 2) throw std::invalid_argument("a simulation needs at least 2 particles");
+    auto require = [](bool ok, const char* what) {
+      if (!ok) throw std::invalid_argument(std::string("the saved event state is inconsistent: ") + what);
+    };
+    require(events.candidate_time.size() == n && events.candidate_partner.size() == n &&
+                events.candidate_partner_counter.size() == n && events.event_kind.size() == n &&
+                events.event_detail.size() == n && events.queue_time.size() == n + 1 &&
+                events.cell_order.size() == n && labels.size() == n,
+            "its arrays do not hold one entry per particle");
+    grid_ = CellGrid<D>(boundary_.box(), boundary_.cell_sides(settings_.min_cell_side), n);
+    boundary_.attach_grid(grid_, settings_.min_cell_side);
+    boundary_.restore_state(events.boundary_state);
+    epoch_end_ = boundary_.epoch_end();
+    has_force_ = settings_.acceleration.squaredNorm() > 0.0;
+    candidate_.resize(n);
+    scheduled_.resize(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      require(events.candidate_partner[i] < n, "a collision partner is out of range");
+      require(events.event_kind[i] <= static_cast<std::uint8_t>(EventKind::wall), "an event kind is unknown");
+      require(p_.cell(i) >= 0 && static_cast<std::size_t>(p_.cell(i)) < grid_.size(), "a cell is out of range");
+      require(std::isfinite(p_.local_time(i)) && p_.local_time(i) <= now_, "a particle clock is after the time");
+      candidate_[i] = {events.candidate_time[i], events.candidate_partner[i], events.candidate_partner_counter[i]};
+      scheduled_[i] = {static_cast<EventKind>(events.event_kind[i]), events.event_detail[i]};
+    }
+    labels_ = labels;
+    system_slot_ = static_cast<Slot>(n);
+    // the lists as they were: inserting at the head in reverse order rebuilds each list's order
+    std::vector<bool> listed(n, false);
+    grid_.clear();
+    for (auto k = events.cell_order.rbegin(); k != events.cell_order.rend(); ++k) {
+      require(*k < n && !listed[*k], "the cell lists are not a permutation of the particles");
+      listed[*k] = true;
+      grid_.insert(static_cast<std::int32_t>(*k), p_.cell(*k));
+    }
+    queue_.reset(n + 1, initial_event_spacing());
+    for (std::size_t i = 0; i <= n; ++i) {
+      const double t = events.queue_time[i];
+      require(t == never || (std::isfinite(t) && t >= 0.0), "a queued time is not finite");
+      if (t != never) queue_.update(static_cast<Slot>(i), t);
+    }
+    restore_counters(counters);
+    window_start_collisions_ = events.collapse_window_collisions;
+    window_start_events_ = events.collapse_window_events;
+    collapse_window_ = std::max<std::uint64_t>(10000, 20 * n);
+  }
+
+  /// The state the restoring constructor continues from (with particles(), counters(), labels()).
+  /// Reads only: taking it changes nothing in this run.
+  EventTableState event_state() const {
+    const std::size_t n = p_.size();
+    EventTableState e;
+    e.candidate_time.resize(n);
+    e.candidate_partner.resize(n);
+    e.candidate_partner_counter.resize(n);
+    e.event_kind.resize(n);
+    e.event_detail.resize(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      e.candidate_time[i] = candidate_[i].time;
+      e.candidate_partner[i] = candidate_[i].partner;
+      e.candidate_partner_counter[i] = candidate_[i].partner_counter;
+      e.event_kind[i] = static_cast<std::uint8_t>(scheduled_[i].kind);
+      e.event_detail[i] = scheduled_[i].aux;
+    }
+    e.queue_time.resize(n + 1);
+    for (std::size_t i = 0; i <= n; ++i) e.queue_time[i] = queue_.time_of(static_cast<Slot>(i));
+    e.cell_order.reserve(n);
+    for (std::size_t cell = 0; cell < grid_.size(); ++cell)
+      for (std::int32_t j = grid_.first(static_cast<std::int32_t>(cell)); j != CellGrid<D>::none; j = grid_.next(j))
+        e.cell_order.push_back(static_cast<std::uint32_t>(j));
+    e.collapse_window_time = window_start_time_;
+    e.collapse_window_collisions = window_start_collisions_;
+    e.collapse_window_events = window_start_events_;
+    e.boundary_state = boundary_.saved_state();
+    return e;
+  }
+
+  /// Subscribes o and starts it on the current state (read through view(): nothing is advanced).
   void add_observer(Observer<D>& o) {
-    synchronize();
     o.on_start(view());
     if (o.wants_collisions()) collision_observers_.push_back(&o);
     if (o.wants_walls()) wall_observers_.push_back(&o);
-    all_observers_.push_back(&o);
   }
 
   /// The hook fires when the binary collision count reaches `count` (0 or ≤ current: never).
@@ -108,12 +216,18 @@ class Simulation {
   /// The hook fires at simulation time t (never: off).
   void set_time_trigger(double t) { queue_.update(system_slot_, t < now_ ? now_ : t); }
 
-  /// Runs events until the hook returns false. The hook is called with every particle advanced to
-  /// the current time whenever a trigger fires.
+  /// Stops run() at the next event boundary once *flag is non-zero (set by a signal handler).
+  void set_interrupt_flag(const volatile std::sig_atomic_t* flag) { interrupt_ = flag; }
+
+  /// Runs events until the hook returns false (RunStop::hook) or the interrupt flag is set
+  /// (RunStop::interrupted, between two events). The hook is called whenever a trigger fires; it
+  /// reads the state through view(), which extrapolates the particles to now without advancing
+  /// them, so that what a hook observes never changes the trajectory.
   template <class Hook>
-  void run(Hook&& hook) {
+  RunStop run(Hook&& hook) {
     GRAINFLOW_TIME_LOOP();
     for (;;) {
+      if (interrupt_ != nullptr && *interrupt_ != 0) return RunStop::interrupted;
       Slot s;
       double t;
       {
@@ -136,30 +250,16 @@ class Simulation {
       GRAINFLOW_COUNT_EVENT();
       if (s == system_slot_) {
         queue_.update(s, never);
-        synchronize();
-        if (!hook(*this)) return;
+        if (!hook(*this)) return RunStop::hook;
         continue;
       }
       process(s);
       if (collision_trigger_ != 0 && collisions_ >= collision_trigger_) {
         collision_trigger_ = 0;
-        synchronize();
-        if (!hook(*this)) return;
+        if (!hook(*this)) return RunStop::hook;
       }
       if (events_ - window_start_events_ >= collapse_window_) check_collapse();
     }
-  }
-
-  /// Synchronises every particle and predicts every event afresh from now, exactly as a new
-  /// Simulation built from this state would: a run that rebuilds at a checkpoint and a run resumed
-  /// from that checkpoint then execute bit-identical event sequences.
-  void rebuild() {
-    synchronize();
-    boundary_.start_epoch(now_);
-    place_and_predict_all();
-    window_start_time_ = now_;
-    window_start_collisions_ = collisions_;
-    window_start_events_ = events_;
   }
 
   /// Reorders the slots along a Morton curve of the cells, so that particles close in space are
@@ -171,12 +271,11 @@ class Simulation {
   /// the one without relabelling up to the queue's tie-break by slot. Slots are what
   /// CollisionRecord, WallRecord and view() index, so call this only where no observer holds
   /// slot-dependent state (right after every interval closed: each particle's flight is flushed to
-  /// now); labels() maps slots to the labels of t = 0.
+  /// now); labels() maps slots to the labels of t = 0. The records move with their clocks, nothing
+  /// is advanced.
   void relabel_spatially() {
-    synchronize();
     // The cells in Morton order and each cell's particles as its list holds them: no sort keys
-    // (8 bytes per particle), and the list order is reproduced by a resumed run, since a checkpoint
-    // rebuild()s the grid in both runs.
+    // (8 bytes per particle); a checkpoint keeps the lists' order, so a resumed run reproduces it.
     std::vector<std::uint32_t> order;
     order.reserve(p_.size());
     grid_.for_each_cell_in_morton_order([&](std::int32_t cell) {
@@ -218,18 +317,16 @@ class Simulation {
     window_start_events_ = events_;
   }
 
-  /// Advances every particle to the current time (does not change any trajectory).
+  /// Advances every particle to the current time. The physics is unchanged, but the round-off of
+  /// later positions is not (x + v(t₁ − t₀) + v(t₂ − t₁) ≠ x + v(t₂ − t₀) in floating point), so
+  /// the run's own observation (view()) never calls it; the epoch changes and the end of a run do.
   void synchronize() {
     for (std::size_t i = 0; i < p_.size(); ++i) advance(static_cast<Slot>(i));
   }
 
-  void notify_start() {
-    synchronize();
-    const SystemView<D> v = view();
-    for (Observer<D>* o : all_observers_) o->on_start(v);
+  SystemView<D> view() const {
+    return {now_, collisions_, p_, boundary_.box(), settings_.rule.mass, settings_.acceleration, has_force_};
   }
-
-  SystemView<D> view() const { return {now_, collisions_, p_, boundary_.box(), settings_.rule.mass}; }
   const ParticleStore<D>& particles() const { return p_; }
   Boundary& boundary() { return boundary_; }
   const Boundary& boundary() const { return boundary_; }
@@ -742,9 +839,10 @@ class Simulation {
   std::vector<HeldCandidate> candidate_;   ///< i's collision candidate (16 bytes, 4 to a cache line)
   std::vector<ScheduledEvent> scheduled_;  ///< what i's queued event is
   std::vector<std::uint32_t> labels_;  ///< label of the particle in each slot (relabel_spatially)
-  std::vector<Observer<D>*> collision_observers_, wall_observers_, all_observers_;
+  std::vector<Observer<D>*> collision_observers_, wall_observers_;
   std::uint64_t collisions_ = 0, events_ = 0, elastic_by_tc_ = 0, wall_hits_ = 0;
   std::uint64_t collision_trigger_ = 0;
+  const volatile std::sig_atomic_t* interrupt_ = nullptr;
   double energy_dissipated_ = 0.0;
   std::uint64_t collapse_window_ = 10000, window_start_events_ = 0, window_start_collisions_ = 0;
   double window_start_time_ = 0.0;

@@ -104,8 +104,8 @@ TEST_CASE("a run without snapshots cannot give per-frame analyses", "[unit][cli]
 TEST_CASE("a frame out of range names the frames the file holds", "[unit][cli][bad_input]") {
   const Result r = run_cli("render " + hcs_3d().filename().string() + " --frame 99 -o frame.png");
   CHECK(r.exit_code == 2);
-  CHECK(contains(r.err, "frame 99 is out of range"));
-  CHECK(contains(r.err, "frames 0 … 6"));
+  CHECK(contains(r.err, "--frame 99 is out of range"));
+  CHECK(contains(r.err, "7 frames (0 … 6, or -1 … -7 from the end)"));
   check_one_clear_line(r);
 }
 #endif

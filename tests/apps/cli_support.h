@@ -69,7 +69,7 @@ inline std::filesystem::path make_run(const std::string& name, const std::string
   static std::map<std::string, std::filesystem::path> made;
   const auto it = made.find(name);
   if (it != made.end()) return it->second;
-  const Result r = run_cli("run " + settings + " -q -o " + name);
+  const Result r = run_cli("run --defaults " + settings + " -q -o " + name);
   if (r.exit_code != 0) throw std::runtime_error("grainflow run " + settings + " failed: " + r.err);
   return made[name] = scratch() / name;
 }

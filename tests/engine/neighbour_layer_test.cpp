@@ -152,7 +152,7 @@ namespace {
 /// w_x ≥ σ √(1 + (s_e/2)²) and the 4-cell image rows.
 template <int D>
 void check_sheared_cells_complete(const Vec<D>& box, double shear_rate) {
-  LeesEdwardsBoundary<D> b(box, shear_rate, 0.0, 0.37 * box[0]);
+  LeesEdwardsBoundary<D> b(box, shear_rate);  // the random times below cover every offset δ(t)
   const CellGrid<D> grid(box, b.cell_sides(1.0), 0);
   b.attach_grid(grid, 1.0);
   REQUIRE(b.epoch_strain() >= LeesEdwardsBoundary<D>::minimum_epoch_strain);
@@ -210,7 +210,7 @@ void check_no_overlap_under_shear(double shear_rate, double restitution) {
   int samples = 0;
   sim.set_collision_trigger(sim.collisions() + n / 20);
   sim.run([&](auto& s) {
-    const auto& q = s.particles();
+    const auto q = s.view();  // every particle at the current time
     for (std::size_t i = 0; i < n; ++i)
       for (std::size_t j = i + 1; j < n; ++j) {
         Vec<D> r, v;
@@ -247,7 +247,7 @@ TEST_CASE("no overlap arises in sheared systems across many cell epochs", "[unit
 // computation puts after the horizon, and every other answer must be the full one, bit for bit.
 TEST_CASE("Lees–Edwards exits skipped before the horizon are later than it", "[unit][cells]") {
   const Vec<3> box(12.04, 12.04, 12.04);
-  LeesEdwardsBoundary<3> b(box, 1.0, 0.0, 0.37 * box[0]);
+  LeesEdwardsBoundary<3> b(box, 1.0);
   const CellGrid<3> grid(box, b.cell_sides(1.0), 0);
   b.attach_grid(grid, 1.0);
   Rng rng(12);

@@ -1,7 +1,6 @@
 // Numerical robustness over a long elastic run (physics_long: minutes, not in CI): 10^8 collisions
 // of N = 2000 hard spheres at φ = 0.5 (3D, Lubachevsky–Stillinger-prepared, e = 1), with the
-// event-order assertion mode on. Checked at four checkpoints (each followed by rebuild(), as a
-// checkpointed run does) and at the end:
+// event-order assertion mode on. Checked at four points (after synchronize()) and at the end:
 //  - no overlap: min |r_ij| ≥ σ (1 − 10⁻⁹) over all pairs (brute force, minimum image);
 //  - energy drift: |K(t) − K(0)| / K(0) small. An elastic collision conserves K exactly in exact
 //    arithmetic; each one rounds the two velocities (relative error ~10⁻¹⁶), and the errors of
@@ -75,7 +74,6 @@ TEST_CASE("10^8 elastic collisions at phi = 0.5: no overlap, bounded energy drif
     CHECK(separation >= 1.0 - 1e-9);
     CHECK(drift < 1e-9);
     CHECK(momentum.norm() < 1e-8 * std::sqrt(2.0 * k0));
-    sim.rebuild();  // as at a checkpoint
   }
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   std::printf("reliability_long: 1e8 collisions in %.1f s (%.3g collisions/s), worst |ΔK|/K = %.3e\n", seconds,

@@ -1,7 +1,8 @@
 // Crash safety and exact resume: `grainflow run` is killed with SIGKILL at random moments (after
-// its first checkpoint), resumed with `grainflow run --resume`, possibly killed again, and the
-// final run file must equal an uninterrupted run's dataset for dataset, byte for byte (positions,
-// velocities, every observable and its clock). Determinism without kills:
+// its first checkpoint), or stopped by SIGTERM, SIGINT or SIGUSR1 at random moments, resumed with
+// `grainflow run --resume`, possibly stopped again, and the final run file must equal, dataset for
+// dataset and byte for byte (positions, velocities, every observable and its clock), the run file
+// of an uninterrupted run that took no checkpoint at all. Determinism without kills:
 // reliability_determinism_test.cpp.
 #include <catch2/catch.hpp>
 
@@ -24,8 +25,21 @@ namespace fs = std::filesystem;
 
 namespace {
 
+/// `sets` without its checkpoint keys, and checkpoints off: the reference of every resumed run.
+std::vector<std::string> without_checkpoints(const std::vector<std::string>& sets) {
+  std::vector<std::string> out;
+  for (const auto& s : sets)
+    if (s.rfind("run.checkpoint", 0) != 0) out.push_back(s);
+  out.push_back("run.checkpoint_interval=0");
+  out.push_back("run.checkpoint_wall_seconds=0");
+  return out;
+}
+
+/// What a resumed run file may differ in from its reference: the configuration records the keys.
+const std::vector<std::string> config_only{"/parameters/config"};
+
 std::vector<std::string> run_args(const std::vector<std::string>& sets, const fs::path& out) {
-  std::vector<std::string> args{"run", "--quiet", "-o", out.string()};
+  std::vector<std::string> args{"run", "--defaults", "--quiet", "-o", out.string()};
   for (const auto& s : sets) {
     args.push_back("--set");
     args.push_back(s);
@@ -42,9 +56,8 @@ int kill_and_compare(const std::string& name, const std::vector<std::string>& se
   const fs::path reference = dir / "reference.h5", killed = dir / "killed.h5";
   child_log() = (dir / "stderr.txt").string();
   const auto t0 = std::chrono::steady_clock::now();
-  REQUIRE(run_to_end(run_args(sets, reference)) == 0);
+  REQUIRE(run_to_end(run_args(without_checkpoints(sets), reference)) == 0);
   const double reference_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-  REQUIRE_FALSE(fs::exists(checkpoint_path(reference.string())));  // removed when the run completes
 
   std::random_device device;
   const unsigned seed = device();
@@ -94,9 +107,81 @@ int kill_and_compare(const std::string& name, const std::vector<std::string>& se
     REQUIRE(rc == 0);
   }
   CHECK(RunFileReader(killed.string()).parameter("status") == "complete");
-  CHECK(differing_datasets(reference.string(), killed.string()).empty());
+  CHECK_FALSE(fs::exists(checkpoint_path(killed.string())));  // removed when the run completes
+  CHECK(differing_datasets(reference.string(), killed.string()) == config_only);
   const auto frames = RunFileReader(killed.string()).frame_count();
   CHECK(frames == RunFileReader(reference.string()).frame_count());
+  fs::remove_all(dir);
+  return hits;
+}
+
+/// Waits until process `pid` catches SIGTERM, SIGINT and SIGUSR1 (its StopSignals are installed),
+/// read from the SigCgt mask of /proc/PID/status; false if it ended first (not reaped).
+bool wait_for_handlers(pid_t pid) {
+  const unsigned long long wanted = (1ull << (SIGTERM - 1)) | (1ull << (SIGINT - 1)) | (1ull << (SIGUSR1 - 1));
+  for (int tries = 0; tries < 60000; ++tries) {
+    std::ifstream status("/proc/" + std::to_string(pid) + "/status");
+    std::string line;
+    while (std::getline(status, line))
+      if (line.rfind("SigCgt:", 0) == 0 && (std::stoull(line.substr(7), nullptr, 16) & wanted) == wanted) return true;
+    siginfo_t info{};  // ended? (without reaping it: the caller waits for its exit status)
+    if (::waitid(P_PID, static_cast<id_t>(pid), &info, WEXITED | WNOHANG | WNOWAIT) == 0 && info.si_pid == pid)
+      return false;
+    std::this_thread::sleep_for(std::chrono::microseconds(500));
+  }
+  return false;
+}
+
+/// As kill_and_compare, with `stops` stop signals (SIGTERM, SIGINT or SIGUSR1 at random) at random
+/// moments after the process has installed its handlers, and no
+/// checkpoint keys: a stop writes its own checkpoint, between two events. Each stopped process
+/// must exit with 75, leave status "interrupted" and a checkpoint. Returns the stops that hit.
+int signal_and_compare(const std::string& name, const std::vector<std::string>& sets, int stops, double max_delay_ms) {
+  const fs::path dir = scratch(name);
+  const fs::path reference = dir / "reference.h5", stopped = dir / "stopped.h5";
+  child_log() = (dir / "stderr.txt").string();
+  const auto t0 = std::chrono::steady_clock::now();
+  REQUIRE(run_to_end(run_args(without_checkpoints(sets), reference)) == 0);
+  const double reference_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  std::random_device device;
+  const unsigned seed = device();
+  INFO("stop moments from seed " << seed << "; the uninterrupted run took " << reference_ms << " ms");
+  std::mt19937 random(seed);
+  std::uniform_real_distribution<double> delay(0.0, std::min(max_delay_ms, 0.5 * reference_ms));
+  const int signals[] = {SIGTERM, SIGINT, SIGUSR1};
+  int hits = 0;
+  pid_t pid = spawn(run_args(without_checkpoints(sets), stopped));
+  for (int k = 0; k <= stops; ++k) {
+    if (k == stops) {  // the last one runs to the end
+      const int rc = wait_for(pid);
+      INFO(read_text(child_log()));
+      REQUIRE(rc == 0);
+      break;
+    }
+    if (!wait_for_handlers(pid)) {  // a resumed run that had little left
+      REQUIRE(wait_for(pid) == 0);
+      break;
+    }
+    const int signal = signals[random() % 3];
+    const double ms = delay(random);
+    std::this_thread::sleep_for(std::chrono::microseconds(static_cast<long>(ms * 1000)));
+    ::kill(pid, signal);
+    const int rc = wait_for(pid);
+    INFO(read_text(child_log()));
+    if (rc == 0) {  // finished before the signal
+      UNSCOPED_INFO("stop " << k << " after " << ms << " ms: had finished");
+      break;
+    }
+    REQUIRE(rc == 75);  // interrupted, resumable
+    CHECK(RunFileReader(stopped.string()).parameter("status") == "interrupted");
+    CHECK(fs::exists(checkpoint_path(stopped.string())));
+    UNSCOPED_INFO("stop " << k << " (signal " << signal << ") after " << ms << " ms: interrupted");
+    ++hits;
+    pid = spawn({"run", "--quiet", "--resume", stopped.string()});
+  }
+  CHECK(RunFileReader(stopped.string()).parameter("status") == "complete");
+  CHECK_FALSE(fs::exists(checkpoint_path(stopped.string())));
+  CHECK(differing_datasets(reference.string(), stopped.string()).empty());  // the same keys, too
   fs::remove_all(dir);
   return hits;
 }
@@ -130,25 +215,27 @@ TEST_CASE("shear (Lees–Edwards offset) and conduction (wall RNG) resume bit-id
   CHECK(conduction_hits >= 1);
 }
 
-TEST_CASE("a checkpoint is rounded up to the next sample and wall-clock checkpoints keep the run deterministic",
+TEST_CASE("stop signals at random moments: exit 75, status interrupted, and the resumed run is bit-identical",
           "[physics][reliability]") {
-  const fs::path dir = scratch("wall");
-  // checkpoint_interval 2.5 with samples every 2: checkpoints fall on samples (τ = 4, 6, 8, ...)
-  const std::vector<std::string> base{"system.particles=200", "run.collisions_per_particle=60",
-                                      "output.sample_interval=2", "system.seed=5"};
-  auto with = [&](std::vector<std::string> extra) {
-    extra.insert(extra.begin(), base.begin(), base.end());
-    return extra;
-  };
-  REQUIRE(run_to_end(run_args(with({"run.checkpoint_interval=2.5"}), dir / "a.h5")) == 0);
-  // wall-clock checkpoints fall on fixed rebuild points (every 10 collisions per particle): two
-  // runs whose checkpoints fall differently (at every rebuild point vs never) give the same datasets
-  REQUIRE(run_to_end(run_args(with({"run.checkpoint_wall_seconds=1e-9"}), dir / "b.h5")) == 0);
-  REQUIRE(run_to_end(run_args(with({"run.checkpoint_wall_seconds=1e9"}), dir / "c.h5")) == 0);
-  // (the configuration dataset records the different key values)
-  CHECK(differing_datasets((dir / "b.h5").string(), (dir / "c.h5").string()) ==
-        std::vector<std::string>{"/parameters/config"});
-  fs::remove_all(dir);
+  // each run lasts ~0.3–0.7 s; the stops fall anywhere in it, several may hit one trajectory
+  int hits = signal_and_compare("signal_hcs",
+                                {"system.particles=500", "system.restitution=0.95", "run.collisions_per_particle=1000",
+                                 "output.snapshot_interval=50", "system.seed=11"},
+                                3, 250.0);
+  hits += signal_and_compare("signal_hcs2d",
+                             {"system.dimension=2", "system.particles=500", "system.packing_fraction=0.4",
+                              "system.restitution=0.95", "run.collisions_per_particle=1000", "system.seed=12"},
+                             2, 150.0);
+  hits += signal_and_compare("signal_shear",
+                             {"system.geometry=shear", "system.particles=300", "system.restitution=0.9",
+                              "run.collisions_per_particle=600", "output.snapshot_interval=100",
+                              "run.relabel_interval=20"},
+                             2, 150.0);
+  hits += signal_and_compare("signal_conduction",
+                             {"system.geometry=conduction", "system.particles=300", "system.packing_fraction=0.1",
+                              "conduction.external_force=-0.02", "run.collisions_per_particle=600"},
+                             2, 150.0);
+  CHECK(hits >= 4);  // at least one stop per system on average hit a running process
 }
 
 TEST_CASE("resume refuses what it cannot continue, with a clear error", "[physics][reliability]") {

@@ -11,7 +11,7 @@ warnings.filterwarnings("ignore")
 import MDAnalysis as mda  # noqa: E402
 
 grainflow, path = sys.argv[1], sys.argv[2]
-subprocess.run([grainflow, "run", "-q", "-o", path, "--set", "system.particles=256",
+subprocess.run([grainflow, "run", "--defaults", "--overwrite", "-q", "-o", path, "--set", "system.particles=256",
                 "--set", "run.collisions_per_particle=10", "--set", "output.snapshot_interval=5"], check=True)
 with h5py.File(path, "r") as f:
     positions = f["particles/all/position/value"][:]

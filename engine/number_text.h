@@ -1,0 +1,19 @@
+#pragma once
+// Numbers as text for messages and configuration strings: the shortest decimal that reads back as
+// the same double (0.6, not 0.59999999999999998), so every printed number is exact and readable.
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+
+namespace grainflow {
+
+inline std::string shortest_text(double v) {
+  char buffer[40];
+  for (int digits = 1; digits <= 17; ++digits) {
+    std::snprintf(buffer, sizeof buffer, "%.*g", digits, v);
+    if (std::strtod(buffer, nullptr) == v) break;
+  }
+  return buffer;
+}
+
+}  // namespace grainflow
