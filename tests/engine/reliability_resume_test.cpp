@@ -47,30 +47,46 @@ std::vector<std::string> run_args(const std::vector<std::string>& sets, const fs
   return args;
 }
 
-/// Runs `sets` uninterrupted and again with `kills` SIGKILLs at random moments, each followed by
-/// --resume; returns the number of kills that hit a process still running its simulation. The
-/// delays are drawn from [0, max_delay_ms], capped at half the uninterrupted run's wall time, so
-/// that on a faster machine the kills still fall inside the run.
-int kill_and_compare(const std::string& name, const std::vector<std::string>& sets, int kills, double max_delay_ms) {
-  const fs::path dir = scratch(name);
-  const fs::path reference = dir / "reference.h5", killed = dir / "killed.h5";
-  child_log() = (dir / "stderr.txt").string();
-  const auto t0 = std::chrono::steady_clock::now();
-  REQUIRE(run_to_end(run_args(without_checkpoints(sets), reference)) == 0);
-  const double reference_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+/// The uninterrupted reference of `sets` (no checkpoints, in DIR/reference.h5) and the random
+/// moments of a trial: delays drawn from [0, max_delay_ms], capped at half the reference's wall
+/// time, so that on a faster machine the stops still fall inside the run.
+struct Trial {
+  fs::path dir, reference;
+  double reference_ms = 0.0;
+  unsigned seed = std::random_device{}();
+  std::mt19937 random{seed};
+  std::uniform_real_distribution<double> delay;
 
-  std::random_device device;
-  const unsigned seed = device();
-  INFO("kill moments from seed " << seed << "; the uninterrupted run took " << reference_ms << " ms");
-  std::mt19937 random(seed);
-  std::uniform_real_distribution<double> delay(0.0, std::min(max_delay_ms, 0.5 * reference_ms));
+  Trial(const std::string& name, const std::vector<std::string>& sets, double max_delay_ms)
+      : dir(scratch(name)), reference(dir / "reference.h5") {
+    child_log() = (dir / "stderr.txt").string();
+    const auto t0 = std::chrono::steady_clock::now();
+    REQUIRE(run_to_end(run_args(without_checkpoints(sets), reference)) == 0);
+    reference_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    delay = std::uniform_real_distribution<double>(0.0, std::min(max_delay_ms, 0.5 * reference_ms));
+  }
+  /// Sleeps for a random delay and returns it in ms.
+  double sleep() {
+    const double ms = delay(random);
+    std::this_thread::sleep_for(std::chrono::microseconds(static_cast<long>(ms * 1000)));
+    return ms;
+  }
+};
+
+/// Runs `sets` uninterrupted and again with `kills` SIGKILLs at random moments, each followed by
+/// --resume; returns the number of kills that hit a process still running its simulation.
+int kill_and_compare(const std::string& name, const std::vector<std::string>& sets, int kills, double max_delay_ms) {
+  Trial trial(name, sets, max_delay_ms);
+  const fs::path& dir = trial.dir;
+  const fs::path& reference = trial.reference;
+  const fs::path killed = dir / "killed.h5";
+  INFO("kill moments from seed " << trial.seed << "; the uninterrupted run took " << trial.reference_ms << " ms");
   int hits = 0;
   pid_t pid = spawn(run_args(sets, killed));
   REQUIRE(wait_for_file(pid, checkpoint_path(killed.string())));
   bool alive = true;
   for (int k = 0; k < kills && alive; ++k) {
-    const double ms = delay(random);
-    std::this_thread::sleep_for(std::chrono::microseconds(static_cast<long>(ms * 1000)));
+    const double ms = trial.sleep();
     ::kill(pid, SIGKILL);
     const int rc = wait_for(pid);
     alive = false;
@@ -137,17 +153,11 @@ bool wait_for_handlers(pid_t pid) {
 /// checkpoint keys: a stop writes its own checkpoint, between two events. Each stopped process
 /// must exit with 75, leave status "interrupted" and a checkpoint. Returns the stops that hit.
 int signal_and_compare(const std::string& name, const std::vector<std::string>& sets, int stops, double max_delay_ms) {
-  const fs::path dir = scratch(name);
-  const fs::path reference = dir / "reference.h5", stopped = dir / "stopped.h5";
-  child_log() = (dir / "stderr.txt").string();
-  const auto t0 = std::chrono::steady_clock::now();
-  REQUIRE(run_to_end(run_args(without_checkpoints(sets), reference)) == 0);
-  const double reference_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-  std::random_device device;
-  const unsigned seed = device();
-  INFO("stop moments from seed " << seed << "; the uninterrupted run took " << reference_ms << " ms");
-  std::mt19937 random(seed);
-  std::uniform_real_distribution<double> delay(0.0, std::min(max_delay_ms, 0.5 * reference_ms));
+  Trial trial(name, sets, max_delay_ms);
+  const fs::path& dir = trial.dir;
+  const fs::path& reference = trial.reference;
+  const fs::path stopped = dir / "stopped.h5";
+  INFO("stop moments from seed " << trial.seed << "; the uninterrupted run took " << trial.reference_ms << " ms");
   const int signals[] = {SIGTERM, SIGINT, SIGUSR1};
   int hits = 0;
   pid_t pid = spawn(run_args(without_checkpoints(sets), stopped));
@@ -162,9 +172,8 @@ int signal_and_compare(const std::string& name, const std::vector<std::string>& 
       REQUIRE(wait_for(pid) == 0);
       break;
     }
-    const int signal = signals[random() % 3];
-    const double ms = delay(random);
-    std::this_thread::sleep_for(std::chrono::microseconds(static_cast<long>(ms * 1000)));
+    const int signal = signals[trial.random() % 3];
+    const double ms = trial.sleep();
     ::kill(pid, signal);
     const int rc = wait_for(pid);
     INFO(read_text(child_log()));
