@@ -86,6 +86,7 @@ TEST_CASE("an unknown key gets a suggestion, and its line in an INI file", "[uni
   CHECK_THAT(far.err, !Catch::Contains("did you mean") && Catch::Contains("grainflow run --help"));
 }
 
+#ifdef GRAINFLOW_CLI_HAS_RENDER  // a binary without the renderer refuses every render first
 TEST_CASE("render protects its input and refuses names it would not honour", "[unit][cli]") {
   const std::string run = hcs_3d().filename().string();
   const std::string before = read_file(hcs_3d());
@@ -105,6 +106,7 @@ TEST_CASE("render protects its input and refuses names it would not honour", "[u
   CHECK(far.exit_code == 2);
   CHECK_THAT(far.err, Catch::Contains("out of range") && Catch::Contains("-1"));
 }
+#endif
 
 TEST_CASE("analyze names a run file that is not complete and how to continue it", "[unit][cli]") {
   const fs::path copy = scratch() / "interrupted.h5";
