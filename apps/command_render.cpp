@@ -214,9 +214,6 @@ int command_render(const std::vector<std::string>& args) {
       const fs::path out(output);
       if (fs::is_directory(out))
         throw OutputError("-o '" + output + "' is a directory; give a PNG path (or use --all for a directory)");
-      check_output_file(out.string(), {run_path}, true);  // the input first: it says more than the extension
-      if (!no_png && out.extension() != ".png")
-        throw OutputError("-o '" + output + "': render writes PNG images, so the name must end in .png");
       const fs::path parent = out.parent_path().empty() ? fs::path(".") : out.parent_path();
       prepare_output_directory(parent.string());
       png_paths.push_back(out.string());
@@ -227,6 +224,9 @@ int command_render(const std::vector<std::string>& args) {
     const bool overwrite = vm.count("overwrite") > 0;
     if (!no_png)
       for (const std::string& path : png_paths) check_output_file(path, {run_path}, overwrite);
+    // after the input check, which says more than the extension
+    if (!all && !no_png && fs::path(output).extension() != ".png")
+      throw OutputError("-o '" + output + "': render writes PNG images, so the name must end in .png");
     if (vtk) {
       for (const std::string& path : vtp_paths) check_output_file(path, {run_path}, overwrite, "--vtk");
       check_output_file(pvd_path, {run_path}, overwrite, "--vtk");

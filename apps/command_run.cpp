@@ -2,7 +2,6 @@
 // grainflow run --resume RUN.h5 [--quiet]   (continues from RUN.h5.checkpoint)
 #include <boost/program_options.hpp>
 #include <cstdio>
-#include <unistd.h>
 
 #include <filesystem>
 #include <iostream>

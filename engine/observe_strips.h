@@ -118,13 +118,13 @@ class StripProfileObserver : public Observer<D> {
 
   std::vector<double> saved_state() const override {
     std::vector<double> out{start_};
-    for (const std::vector<double>* v : sums()) out.insert(out.end(), v->begin(), v->end());
+    for (const std::vector<double>* v : sums_of(*this)) out.insert(out.end(), v->begin(), v->end());
     return out;
   }
   void restore_state(const std::vector<double>& state) override {
     SavedStateReader in(state);
     start_ = in.next();
-    for (std::vector<double>* v : sums()) in.fill(*v);
+    for (std::vector<double>* v : sums_of(*this)) in.fill(*v);
     in.finish();
   }
 
@@ -222,13 +222,12 @@ class StripProfileObserver : public Observer<D> {
   }
 
   /// Every per-particle and per-strip sum of the open interval, in one order for saving and restoring.
-  std::array<std::vector<double>*, 10> sums() {
-    return {&flushed_, &occupancy_, &speed2_, &dissipation_, &collisions_, &work_, &heat_kinetic_,
-            &heat_collisional_, &pressure_kinetic_, &pressure_collisional_};
-  }
-  std::array<const std::vector<double>*, 10> sums() const {
-    return {&flushed_, &occupancy_, &speed2_, &dissipation_, &collisions_, &work_, &heat_kinetic_,
-            &heat_collisional_, &pressure_kinetic_, &pressure_collisional_};
+  /// (Self is this class, const or not.)
+  template <class Self>
+  static auto sums_of(Self& self) {
+    return std::array{&self.flushed_, &self.occupancy_, &self.speed2_, &self.dissipation_, &self.collisions_,
+                      &self.work_, &self.heat_kinetic_, &self.heat_collisional_, &self.pressure_kinetic_,
+                      &self.pressure_collisional_};
   }
 
   void reset_sums() {

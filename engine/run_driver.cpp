@@ -146,7 +146,12 @@ RunSummary run_system(const RunConfig& cfg, const RunOptions& opt, Boundary boun
   const double wall_area = volume / box[0];
   PressureTensorObserver<D> stress(kin);
   WallFluxObserver<D> walls;
-  sim.add_observer(stress);
+  std::vector<Observer<D>*> observers;  // in the order their states are checkpointed
+  auto attach = [&](Observer<D>& o) {
+    sim.add_observer(o);
+    observers.push_back(&o);
+  };
+  attach(stress);
   const bool has_walls = geometry == FrameGeometry::walls_x;
   if (has_walls && cfg.strip_width > box[0] / 4.0)
     throw ConfigError("conduction.strip_width = " + format_number(cfg.strip_width) +
@@ -155,12 +160,9 @@ RunSummary run_system(const RunConfig& cfg, const RunOptions& opt, Boundary boun
   const int strip_count = std::max(1, static_cast<int>(std::lround(centre_range / (0.5 * cfg.strip_width))));
   StripProfileObserver<D> strips(box, 0.5 * settings.diameter, box[0] - 0.5 * settings.diameter, strip_count,
                                  kin.acceleration[0] * settings.rule.mass);
-  std::vector<Observer<D>*> observers{&stress};  // in the order their states are checkpointed
   if (has_walls) {
-    sim.add_observer(walls);
-    sim.add_observer(strips);
-    observers.push_back(&walls);
-    observers.push_back(&strips);
+    attach(walls);
+    attach(strips);
     extra["strips.count"] = std::to_string(strip_count);
     extra["strips.width"] = format_number(strips.width());
     extra["strips.origin"] = format_number(strips.origin());
@@ -341,6 +343,7 @@ RunSummary run_system(const RunConfig& cfg, const RunOptions& opt, Boundary boun
   sample_index = resume ? resume->sample_index : 1;
   sim.set_collision_trigger(std::min(target_collisions, collisions_at(sample_index * cfg.sample_interval)));
   RunStop stop = RunStop::hook;
+  std::string final_status;
   try {
     stop = sim.run([&](auto& s) {
       const bool done = s.collisions() >= target_collisions || (cfg.time > 0.0 && s.time() >= cfg.time);
@@ -369,21 +372,22 @@ RunSummary run_system(const RunConfig& cfg, const RunOptions& opt, Boundary boun
       take_checkpoint(sim);
       summary.interrupted = true;
       summary.message = "interrupted";
-      writer.write_parameter("status", "interrupted");
+      final_status = "interrupted";
     } else {
       summary.message =
           sim.collisions() >= target_collisions ? "reached run.collisions_per_particle" : "reached run.time";
-      writer.write_parameter("status", "complete");
+      final_status = "complete";
     }
   } catch (const InelasticCollapse& e) {
     sim.synchronize();
     sample(sim.view(), true);
     summary.collapsed = true;
     summary.message = e.what();
-    writer.write_parameter("status", std::string("collapsed: ") + e.what());
+    final_status = std::string("collapsed: ") + e.what();
   }
   {
-    const WriteSection writing;
+    const WriteSection writing;  // the status and the rows reach the file together
+    writer.write_parameter("status", final_status);
     writer.flush();
   }
   if (!summary.interrupted) {

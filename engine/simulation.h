@@ -115,7 +115,7 @@ class Simulation {
     for (std::size_t i = 0; i < n; ++i) p_.local_time(i) = now_;
     system_slot_ = static_cast<Slot>(n);
     place_and_predict_all();
-    collapse_window_ = std::max<std::uint64_t>(10000, 20 * n);
+    collapse_window_ = collapse_window_for(n);
   }
 
   /// Continues the simulation `events`, `counters` and `labels` were taken from (event_state(),
@@ -168,10 +168,14 @@ class Simulation {
       require(t == never || (std::isfinite(t) && t >= 0.0), "a queued time is not finite");
       if (t != never) queue_.update(static_cast<Slot>(i), t);
     }
-    restore_counters(counters);
+    collisions_ = counters.collisions;
+    events_ = counters.events;
+    elastic_by_tc_ = counters.elastic_by_tc;
+    wall_hits_ = counters.wall_hits;
+    energy_dissipated_ = counters.energy_dissipated;
     window_start_collisions_ = events.collapse_window_collisions;
     window_start_events_ = events.collapse_window_events;
-    collapse_window_ = std::max<std::uint64_t>(10000, 20 * n);
+    collapse_window_ = collapse_window_for(n);
   }
 
   /// The state the restoring constructor continues from (with particles(), counters(), labels()).
@@ -297,24 +301,9 @@ class Simulation {
 
   /// labels()[slot]: the particle's label (its index at construction, its run-file row).
   const std::vector<std::uint32_t>& labels() const { return labels_; }
-  /// Continues with the labels of a checkpoint whose particles are in slot order.
-  void restore_labels(const std::vector<std::uint32_t>& labels) {
-    if (labels.size() != p_.size()) throw std::invalid_argument("restore_labels: one label per particle expected");
-    labels_ = labels;
-  }
 
   SimulationCounters counters() const {
     return {collisions_, events_, elastic_by_tc_, wall_hits_, energy_dissipated_};
-  }
-  /// Continues the totals of an earlier run (resume).
-  void restore_counters(const SimulationCounters& c) {
-    collisions_ = c.collisions;
-    events_ = c.events;
-    elastic_by_tc_ = c.elastic_by_tc;
-    wall_hits_ = c.wall_hits;
-    energy_dissipated_ = c.energy_dissipated;
-    window_start_collisions_ = collisions_;
-    window_start_events_ = events_;
   }
 
   /// Advances every particle to the current time. The physics is unchanged, but the round-off of
@@ -344,6 +333,9 @@ class Simulation {
   double energy_dissipated() const { return energy_dissipated_; }
 
  private:
+  /// Events between two checks of the collapse guard.
+  static std::uint64_t collapse_window_for(std::size_t n) { return std::max<std::uint64_t>(10000, 20 * n); }
+
   /// Every particle (advanced to now) into its cell and its first event; the system slot keeps its time.
   void place_and_predict_all() {
     const double pending_time_trigger = queue_.slots() > system_slot_ ? queue_.time_of(system_slot_) : never;
